@@ -24,6 +24,20 @@ find_package(nlohmann_json REQUIRED)
 find_package(OpenMP REQUIRED)
 
 include(cmake/warnings.cmake)
+# std::sqrt without errno: one instruction instead of a check and a library call after every
+# square root, which serialised the contact pass. Nothing reads errno from math functions.
+add_compile_options(-fno-math-errno)
+# The contact pass is written for SIMD over pairs; -march=native lets it use the machine's
+# widest vectors (AVX2 / AVX-512). Off for a binary that must run on other CPUs.
+option(PENDULAR_NATIVE "Optimise for the CPU of the building machine (-march=native)" ON)
+if(PENDULAR_NATIVE)
+  add_compile_options(-march=native -ffp-contract=off)
+  # GCC 12 warns about its own AVX-512 intrinsics once Eigen's AVX-512 code is inlined
+  # (false positive, GCC bug 105593, fixed in GCC 13).
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+    add_compile_options(-Wno-maybe-uninitialized)
+  endif()
+endif()
 
 add_subdirectory(src)
 add_subdirectory(apps/pendular)

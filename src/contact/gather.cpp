@@ -1,7 +1,5 @@
 #include "contact/gather.hpp"
 
-#include <algorithm>
-
 namespace pendular {
 
 void gather_pair_forces(ParticleStore& p, const ContactTable& t) {
@@ -14,10 +12,12 @@ void gather_pair_forces(ParticleStore& p, const ContactTable& t) {
             const std::uint32_t e = t.csr_contact[k];
             const std::uint32_t c = ContactTable::csr_pair(e);
             const PairLoad& l = t.load[c];
-            f += ContactTable::csr_is_j(e) ? l.force : Vec3(-l.force);
+            // Force on j, its opposite on i; a sign, not a branch (which side a sphere is on
+            // changes at random from entry to entry).
+            f += (ContactTable::csr_is_j(e) ? 1.0 : -1.0) * l.force;
             // Torque of the contact force about the centre: arm along the normal to the
             // contact point, radius minus half the overlap.
-            tq -= (p.radius[s] + 0.5 * std::min(0.0, t.gap[c])) * l.n_cross_f;
+            tq -= (p.radius[s] - l.half_overlap) * l.n_cross_f;
         }
         p.f[s] = f;
         p.torque[s] = tq;

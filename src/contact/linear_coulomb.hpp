@@ -3,6 +3,7 @@
 /// (paper eqs 8-10; spec section 2). A small pure kernel: the loop that drives it is ContactPass.
 #include "contact/contact_params.hpp"
 #include "core/math.hpp"
+#include "core/plain_vec3.hpp"
 
 #include <cmath>
 
@@ -23,18 +24,30 @@ struct LinearCoulomb {
     double kn(double r1, double r2) const { return 2.0 * young * r1 * r2 / (r1 + r2); }
 
     /// Contact force on sphere j (N) for an overlap > 0 (m) along the unit normal n (from i to j),
-    /// with `dut` the tangential relative displacement of j with respect to i during the step (m).
+    /// with `du` the tangential relative displacement of j with respect to i during the step (m).
     /// `shear` (N) is the elastic shear force carried by the contact, updated in place
-    /// (dFt = -Kt dUt, then |Ft| <= tan(phi) Fn).
-    Vec3 eval(double r1, double r2, double overlap, const Vec3& n, const Vec3& dut,
-              Vec3& shear) const {
+    /// (dFt = -Kt dUt, then |Ft| <= tan(phi) Fn). Branch-free, so that the contact pass can
+    /// run it on several pairs at once (SIMD).
+    PlainVec3 eval(double r1, double r2, double overlap, PlainVec3 n, PlainVec3 du,
+                   PlainVec3& shear) const {
         const double k = kn(r1, r2);
         const double fn = k * overlap;
-        shear -= (ratio * k) * dut;
+        shear = shear - (ratio * k) * du;
         const double cap = tan_phi * fn;
-        const double s2 = shear.squaredNorm();
-        if (s2 > cap * cap) shear *= cap / std::sqrt(s2); // sliding: keep the Coulomb cap
+        const double s2 = dot(shear, shear);
+        // Sliding: keep the Coulomb cap (a select: sliding and sticking contacts interleave).
+        shear = (s2 > cap * cap ? cap / std::sqrt(s2) : 1.0) * shear;
         return fn * n + shear;
+    }
+
+    /// The same with Eigen vectors (tests, single contacts).
+    Vec3 eval(double r1, double r2, double overlap, const Vec3& n, const Vec3& dut,
+              Vec3& shear) const {
+        PlainVec3 s = PlainVec3::load(shear.data(), 0);
+        const PlainVec3 f =
+            eval(r1, r2, overlap, PlainVec3::load(n.data(), 0), PlainVec3::load(dut.data(), 0), s);
+        s.store(shear.data(), 0);
+        return {f.x, f.y, f.z};
     }
 };
 

@@ -18,8 +18,9 @@
 namespace pendular::io {
 
 /// Version of the checkpoint layout; bumped whenever what a checkpoint holds changes
-/// (2: the recorder's count of rows deferred out of transients).
-inline constexpr std::uint32_t checkpoint_format_version = 2;
+/// (2: the recorder's count of rows deferred out of transients; 3: the pair load's half
+/// overlap, one cache line per pair).
+inline constexpr std::uint32_t checkpoint_format_version = 3;
 
 /// Writes `payload` to `path` atomically. Throws InputError on I/O failure.
 void write_checkpoint_file(const std::filesystem::path& path, const std::vector<char>& payload);

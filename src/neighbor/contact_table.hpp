@@ -11,12 +11,15 @@
 namespace pendular {
 
 /// What a pair applies to its two spheres in the current step: the sum of every pass's force
-/// on j (on i it is the opposite) and what the torques derive from. Packed in one record so
-/// that the gather reads one cache line per pair.
-struct PairLoad {
+/// on j (on i it is the opposite) and what the torques derive from. One aligned cache line per
+/// pair: the gather reads nothing else.
+struct alignas(64) PairLoad {
     Vec3 force = Vec3::Zero();     ///< total force on j (N)
     Vec3 n_cross_f = Vec3::Zero(); ///< normal x contact force (N): the torque on a sphere is
-                                   ///< -arm * n_cross_f, arm = radius - overlap / 2
+                                   ///< -arm * n_cross_f, arm = radius - half_overlap
+    double half_overlap = 0.0;     ///< half the overlap (m); 0 when the pair does not touch
+    double unused = 0.0;           ///< pads the record to 64 bytes (never written: checkpoints
+                                   ///< hold no uninitialised bytes)
 };
 
 /// Per-pair state. Index c addresses the same pair in every array.
