@@ -18,6 +18,7 @@
 #include "neighbor/force_pass.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <type_traits>
@@ -102,29 +103,38 @@ public:
     void compute(const ParticleStore& p, ContactTable& t, double) override {
         const std::size_t n = t.size();
         if (t.generation != generation_) compact(t);
-        event_.resize(n); // entries are 0 except where flagged this step
+        event_.resize(n);
         const double creation = creation_gap_;
+        const std::size_t n_blocks = (n + block - 1) / block;
         int any = 0;
 #pragma omp parallel for schedule(static) reduction(| : any)
-        for (std::size_t c = 0; c < n; ++c) {
-            const double gap = t.gap[c];
-            if (t.bridge[c]) {
-                if (gap > t.rupture_gap[c]) {
-                    event_[c] = rupture_event;
-                    any = 1;
-                    t.f_cap[c] = 0.0;
-                } else {
-                    const double f = Mode::eval_force(states_[t.bridge_slot[c]], gap);
-                    t.f_cap[c] = f;
-                    t.load[c].force -= f * t.normal[c];
-                }
-            } else {
-                t.f_cap[c] = 0.0;
-                if (gap <= creation) {
-                    event_[c] = create_event;
-                    any = 1;
-                }
+        for (std::size_t b = 0; b < n_blocks; ++b) {
+            const std::size_t begin = b * block, end = std::min(n, begin + block);
+            // Branch-free sweep (bridged, touching, stretched and broken pairs interleave at
+            // random): a bridge at contact or overlap has its constant force; the stretched
+            // ones are listed for the curve evaluation; creations and ruptures are flagged.
+            std::array<std::uint32_t, block> stretched;
+            std::size_t count = 0;
+            int events = 0;
+            for (std::size_t c = begin; c < end; ++c) {
+                const double gap = t.gap[c];
+                const bool bridged = t.bridge[c] != 0;
+                const bool broken = bridged & (gap > t.rupture_gap[c]);
+                const bool holds = bridged & !broken;
+                stretched[count] = static_cast<std::uint32_t>(c);
+                count += holds & (gap > 0.0);
+                t.f_cap[c] = (holds & (gap <= 0.0)) ? t.f_cap_contact[c] : 0.0;
+                const std::uint8_t event =
+                    broken ? rupture_event : ((!bridged & (gap <= creation)) ? create_event : 0);
+                event_[c] = event;
+                events |= event;
             }
+            for (std::size_t k = 0; k < count; ++k) {
+                const std::uint32_t c = stretched[k];
+                t.f_cap[c] = Mode::eval_force(states_[t.bridge_slot[c]], t.gap[c]);
+            }
+            for (std::size_t c = begin; c < end; ++c) t.load[c].force -= t.f_cap[c] * t.normal[c];
+            any |= events;
         }
         if (any) apply_events(p, t);
     }
@@ -140,6 +150,7 @@ public:
 
 private:
     static constexpr std::uint8_t create_event = 1, rupture_event = 2;
+    static constexpr std::size_t block = 256;
 
     /// After a neighbour rebuild: lay the law states out in pair order, so that the per-step
     /// loop reads them sequentially (random slots cost a cache miss per bridge).
@@ -181,6 +192,7 @@ private:
                     t.bridge[c] = 1;
                     t.bridge_slot[c] = slot;
                     t.rupture_gap[c] = rupture;
+                    t.f_cap_contact[c] = Mode::eval_force(states_[slot], 0.0);
                     t.f_cap[c] = s.force;
                     t.bridge_volume[c] = s.volume;
                     t.load[c].force -= s.force * t.normal[c];

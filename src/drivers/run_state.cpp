@@ -21,7 +21,7 @@ template <class F> void for_particle_arrays(ParticleStore& p, F&& f) {
 
 template <class F> void for_pair_arrays(ContactTable& t, F&& f) {
     f(t.i), f(t.j), f(t.normal), f(t.gap), f(t.shear), f(t.bridge), f(t.bridge_volume);
-    f(t.rupture_gap), f(t.bridge_slot), f(t.f_cap), f(t.load), f(t.csr_offset);
+    f(t.rupture_gap), f(t.f_cap_contact), f(t.bridge_slot), f(t.f_cap), f(t.load), f(t.csr_offset);
     f(t.csr_contact);
 }
 

@@ -11,6 +11,7 @@ void ContactTable::resize(std::size_t n) {
     bridge.resize(n, 0);
     bridge_volume.resize(n, 0.0);
     rupture_gap.resize(n, 0.0);
+    f_cap_contact.resize(n, 0.0);
     bridge_slot.resize(n, 0);
     f_cap.resize(n, 0.0);
     load.resize(n);
@@ -50,6 +51,7 @@ void ContactTable::merge_pairs(const std::vector<std::uint32_t>& new_i,
             next.bridge[c] = bridge[o];
             next.bridge_volume[c] = bridge_volume[o];
             next.rupture_gap[c] = rupture_gap[o];
+            next.f_cap_contact[c] = f_cap_contact[o];
             next.bridge_slot[c] = bridge_slot[o];
             next.f_cap[c] = f_cap[o];
         }

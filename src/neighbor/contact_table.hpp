@@ -35,6 +35,7 @@ struct ContactTable {
     std::vector<std::uint8_t> bridge;       ///< 1 while a liquid bridge joins the pair
     std::vector<double> bridge_volume;      ///< liquid volume of the bridge (m^3)
     std::vector<double> rupture_gap;        ///< gap at which the bridge breaks (m)
+    std::vector<double> f_cap_contact;      ///< the bridge's force at contact and overlap (N)
     std::vector<std::uint32_t> bridge_slot; ///< index of the bridge's law state in its pass
     // --- outputs of the current step
     std::vector<double> f_cap;  ///< capillary attraction (N, >= 0); force on j is -f_cap*normal
@@ -71,7 +72,7 @@ struct ContactTable {
     /// Approximate memory per pair (bytes).
     static constexpr std::size_t bytes_per_pair() {
         return 3 * sizeof(std::uint32_t) + 2 * sizeof(Vec3) + sizeof(PairLoad) +
-               4 * sizeof(double) + 1 + 2 * 4;
+               5 * sizeof(double) + 1 + 2 * 4;
     }
 };
 
