@@ -106,6 +106,7 @@ public:
         event_.resize(n);
         const double creation = creation_gap_;
         const std::size_t n_blocks = (n + block - 1) / block;
+        block_events_.assign(n_blocks, 0);
         int any = 0;
 #pragma omp parallel for schedule(static) reduction(| : any)
         for (std::size_t b = 0; b < n_blocks; ++b) {
@@ -134,6 +135,7 @@ public:
                 t.f_cap[c] = Mode::eval_force(states_[t.bridge_slot[c]], t.gap[c]);
             }
             for (std::size_t c = begin; c < end; ++c) t.load[c].force -= t.f_cap[c] * t.normal[c];
+            block_events_[b] = events != 0;
             any |= events;
         }
         if (any) apply_events(p, t);
@@ -167,40 +169,48 @@ private:
         generation_ = t.generation;
     }
 
+    /// Creations and ruptures in pair order, visiting only the blocks that flagged some (a
+    /// scan of every pair here, serial, cost a third of a wet step while shearing).
     void apply_events(const ParticleStore& p, ContactTable& t) {
-        for (std::size_t c = 0; c < t.size(); ++c) {
-            if (event_[c] == rupture_event) {
-                t.bridge[c] = 0;
-                t.bridge_volume[c] = 0.0;
-                free_.push_back(t.bridge_slot[c]);
-                ++ruptured_;
-            } else if (event_[c] == create_event) {
-                std::uint32_t slot;
-                if (!free_.empty()) {
-                    slot = free_.back();
-                    free_.pop_back();
-                } else {
-                    slot = static_cast<std::uint32_t>(states_.size());
-                    states_.emplace_back();
-                }
-                states_[slot] = mode_.create(p.radius[t.i[c]], p.radius[t.j[c]]);
-                const double rupture = Mode::rupture_gap(states_[slot]);
-                if (t.gap[c] > rupture) { // wetting with a creation gap beyond this pair's reach
-                    free_.push_back(slot);
-                } else {
-                    const BridgeSample s = Mode::eval(states_[slot], t.gap[c]);
-                    t.bridge[c] = 1;
-                    t.bridge_slot[c] = slot;
-                    t.rupture_gap[c] = rupture;
-                    t.f_cap_contact[c] = Mode::eval_force(states_[slot], 0.0);
-                    t.f_cap[c] = s.force;
-                    t.bridge_volume[c] = s.volume;
-                    t.load[c].force -= s.force * t.normal[c];
-                    ++created_;
-                }
-            }
-            event_[c] = 0;
+        for (std::size_t b = 0; b < block_events_.size(); ++b) {
+            if (!block_events_[b]) continue;
+            const std::size_t end = std::min(t.size(), (b + 1) * block);
+            for (std::size_t c = b * block; c < end; ++c) apply_event(p, t, c);
         }
+    }
+
+    void apply_event(const ParticleStore& p, ContactTable& t, std::size_t c) {
+        if (event_[c] == rupture_event) {
+            t.bridge[c] = 0;
+            t.bridge_volume[c] = 0.0;
+            free_.push_back(t.bridge_slot[c]);
+            ++ruptured_;
+        } else if (event_[c] == create_event) {
+            std::uint32_t slot;
+            if (!free_.empty()) {
+                slot = free_.back();
+                free_.pop_back();
+            } else {
+                slot = static_cast<std::uint32_t>(states_.size());
+                states_.emplace_back();
+            }
+            states_[slot] = mode_.create(p.radius[t.i[c]], p.radius[t.j[c]]);
+            const double rupture = Mode::rupture_gap(states_[slot]);
+            if (t.gap[c] > rupture) { // wetting with a creation gap beyond this pair's reach
+                free_.push_back(slot);
+            } else {
+                const BridgeSample s = Mode::eval(states_[slot], t.gap[c]);
+                t.bridge[c] = 1;
+                t.bridge_slot[c] = slot;
+                t.rupture_gap[c] = rupture;
+                t.f_cap_contact[c] = Mode::eval_force(states_[slot], 0.0);
+                t.f_cap[c] = s.force;
+                t.bridge_volume[c] = s.volume;
+                t.load[c].force -= s.force * t.normal[c];
+                ++created_;
+            }
+        }
+        event_[c] = 0;
     }
 
     Mode mode_;
@@ -209,6 +219,7 @@ private:
     std::vector<typename Mode::Pair> states_;
     std::vector<std::uint32_t> free_;
     std::vector<std::uint8_t> event_;
+    std::vector<std::uint8_t> block_events_; ///< 1 where a block flagged an event this step
     std::uint64_t generation_ = 0;
     long created_ = 0, ruptured_ = 0;
 };
