@@ -25,8 +25,11 @@ find_package(OpenMP REQUIRED)
 
 include(cmake/warnings.cmake)
 # std::sqrt without errno: one instruction instead of a check and a library call after every
-# square root, which serialised the contact pass. Nothing reads errno from math functions.
-add_compile_options(-fno-math-errno)
+# square root, which serialised the contact pass. Nothing reads errno from math functions, and
+# nothing traps floating-point exceptions: without -fno-trapping-math GCC keeps the selects of
+# the contact kernel as branches unless AVX-512 masks are available (the loop stays scalar).
+# Neither flag changes a result.
+add_compile_options(-fno-math-errno -fno-trapping-math)
 # The contact pass is written for SIMD over pairs; -march=native lets it use the machine's
 # widest vectors (AVX2 / AVX-512). Off for a binary that must run on other CPUs.
 option(PENDULAR_NATIVE "Optimise for the CPU of the building machine (-march=native)" ON)
