@@ -210,7 +210,6 @@ private:
                 ++created_;
             }
         }
-        event_[c] = 0;
     }
 
     Mode mode_;
@@ -218,7 +217,7 @@ private:
     double creation_gap_ = 0.0;
     std::vector<typename Mode::Pair> states_;
     std::vector<std::uint32_t> free_;
-    std::vector<std::uint8_t> event_;
+    std::vector<std::uint8_t> event_;        ///< per pair, rewritten by every sweep
     std::vector<std::uint8_t> block_events_; ///< 1 where a block flagged an event this step
     std::uint64_t generation_ = 0;
     long created_ = 0, ruptured_ = 0;

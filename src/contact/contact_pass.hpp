@@ -7,10 +7,10 @@
 /// block-local arrays, one per component (structure of arrays); the kernel loop, branch-free,
 /// then runs on several pairs at once (SIMD: 8 with AVX-512); a last loop writes the results
 /// back (the kernel reading the pair arrays in place, 3 or 8 doubles apart, was slower). Every
-/// pair goes through the whole kernel and the result is masked to
-/// zero where the spheres do not touch: touching and non-touching pairs interleave at random
-/// in a packing, and a branch on the gap mispredicts about every other pair. Measurements:
-/// bench/README.md.
+/// pair goes through the whole kernel and the result is masked to zero where the spheres do
+/// not touch: touching and non-touching pairs interleave at random in a packing, and a branch
+/// on the gap mispredicts about every other pair. Measurements and dead ends:
+/// docs/decisions/simd-contact-pass.md.
 #include "contact/contact_force_pass.hpp"
 #include "core/plain_vec3.hpp"
 

@@ -43,10 +43,10 @@ struct LinearCoulomb {
     /// The same with Eigen vectors (tests, single contacts).
     Vec3 eval(double r1, double r2, double overlap, const Vec3& n, const Vec3& dut,
               Vec3& shear) const {
-        PlainVec3 s = PlainVec3::load(shear.data(), 0);
+        PlainVec3 s{shear.x(), shear.y(), shear.z()};
         const PlainVec3 f =
-            eval(r1, r2, overlap, PlainVec3::load(n.data(), 0), PlainVec3::load(dut.data(), 0), s);
-        s.store(shear.data(), 0);
+            eval(r1, r2, overlap, {n.x(), n.y(), n.z()}, {dut.x(), dut.y(), dut.z()}, s);
+        shear = Vec3(s.x, s.y, s.z);
         return {f.x, f.y, f.z};
     }
 };

@@ -1,6 +1,6 @@
 #pragma once
 /// PlainVec3: a 3-vector as three doubles with value semantics, for the loops that the
-/// compiler runs on several pairs at once (OpenMP SIMD). Eigen's types and arrays passed by
+/// compiler runs on several pairs at once (SIMD). Eigen's types and arrays passed by
 /// pointer keep the vectoriser from turning a lane's components into registers; this does not.
 #include <cstddef>
 
@@ -9,18 +9,6 @@ namespace pendular {
 struct PlainVec3 {
     double x, y, z;
 
-    /// Element k of an array of 3-vectors seen as doubles (a std::vector<Eigen::Vector3d> is
-    /// laid out so). Indexing from the base, not from `base + 3 k`: GCC vectorises the former
-    /// as a gather and gives up on the latter.
-    static PlainVec3 load(const double* base, std::size_t k) {
-        return {base[3 * k], base[3 * k + 1], base[3 * k + 2]};
-    }
-    /// Writes element k of such an array, `stride` doubles apart (3 for an array of vectors).
-    void store(double* base, std::size_t k, std::size_t stride = 3) const {
-        base[stride * k] = x;
-        base[stride * k + 1] = y;
-        base[stride * k + 2] = z;
-    }
     /// Lane l of three arrays of components (structure of arrays).
     template <std::size_t N> static PlainVec3 lane(const double (&a)[3][N], std::size_t l) {
         return {a[0][l], a[1][l], a[2][l]};
