@@ -1,5 +1,6 @@
 #include "core/integrator.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -17,19 +18,38 @@ inline double damped(double force, double v_mid, double damping) {
 
 void leapfrog_step(ParticleStore& p, double dt, double damping) {
     const std::size_t n = p.size();
+    if (n == 0) return;
+    // Raw component pointers (a Vec3 array is 3 n packed doubles): through the vectors the
+    // compiler must reload every data pointer after each store, and the loop stays scalar.
+    double* __restrict x = p.x.data()->data();
+    double* __restrict v = p.v.data()->data();
+    double* __restrict w = p.w.data()->data();
+    const double* __restrict f = p.f.data()->data();
+    const double* __restrict tq = p.torque.data()->data();
+    const double* __restrict inv_mass = p.inv_mass.data();
+    const double* __restrict inv_inertia = p.inv_inertia.data();
+    // Blocks of spheres: the per-sphere inverse masses spread to one per component, then one
+    // flat loop over the block's components that the compiler runs on several at once.
+    constexpr std::size_t block = 64;
+    const std::size_t n_blocks = (n + block - 1) / block;
 #pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) {
-        const double im = p.inv_mass[i];
-        const double ii = p.inv_inertia[i];
-        for (int k = 0; k < 3; ++k) {
-            const double f = p.f[i][k];
-            const double fd = damped(f, p.v[i][k] + 0.5 * dt * f * im, damping);
-            p.v[i][k] += dt * fd * im;
-            const double t = p.torque[i][k];
-            const double td = damped(t, p.w[i][k] + 0.5 * dt * t * ii, damping);
-            p.w[i][k] += dt * td * ii;
+    for (std::size_t b = 0; b < n_blocks; ++b) {
+        const std::size_t first = b * block, count = std::min(block, n - first);
+        double im[3 * block], ii[3 * block];
+        for (std::size_t s = 0; s < count; ++s)
+            for (std::size_t k = 0; k < 3; ++k) {
+                im[3 * s + k] = inv_mass[first + s];
+                ii[3 * s + k] = inv_inertia[first + s];
+            }
+        const std::size_t q0 = 3 * first;
+        for (std::size_t q = 0; q < 3 * count; ++q) {
+            const double fd = damped(f[q0 + q], v[q0 + q] + 0.5 * dt * f[q0 + q] * im[q], damping);
+            v[q0 + q] += dt * fd * im[q];
+            const double td =
+                damped(tq[q0 + q], w[q0 + q] + 0.5 * dt * tq[q0 + q] * ii[q], damping);
+            w[q0 + q] += dt * td * ii[q];
+            x[q0 + q] += dt * v[q0 + q];
         }
-        p.x[i] += dt * p.v[i];
     }
 }
 

@@ -30,15 +30,23 @@ bool NeighborList::needs_rebuild(const ParticleStore& p, const WallSet& walls) c
     const double half = 0.5 * skin_;
     for (int k = 0; k < WallSet::count; ++k)
         if (std::abs(walls.position[k] - wall_build_[k]) > half) return true;
-    double worst = 0.0;
     const std::size_t n = p.size();
-#pragma omp parallel for reduction(max : worst) schedule(static)
+    if (n == 0) return false;
+    // Counts the spheres beyond the limit (an integer sum, which vectorises; a max does not
+    // without -ffinite-math-only); raw pointers for the same reason.
+    const double* __restrict x = p.x.data()->data();
+    const double* __restrict x0 = x_build_.data()->data();
+    const double* __restrict r = p.radius.data();
+    const double* __restrict r0 = r_build_.data();
+    std::size_t beyond = 0;
+#pragma omp parallel for reduction(+ : beyond) schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
-        const double moved =
-            (p.x[i] - x_build_[i]).norm() + std::max(0.0, p.radius[i] - r_build_[i]);
-        worst = std::max(worst, moved);
+        const double dx = x[3 * i] - x0[3 * i], dy = x[3 * i + 1] - x0[3 * i + 1],
+                     dz = x[3 * i + 2] - x0[3 * i + 2];
+        const double moved = std::sqrt(dx * dx + dy * dy + dz * dz) + std::max(0.0, r[i] - r0[i]);
+        beyond += moved > half ? 1 : 0;
     }
-    return worst > half;
+    return beyond > 0;
 }
 
 void NeighborList::rebuild(const ParticleStore& p, const WallSet& walls, ContactTable& table,
