@@ -16,6 +16,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 namespace pendular {
 
@@ -38,10 +39,13 @@ public:
         for (std::size_t b = 0; b < n_blocks; ++b) {
             const std::size_t begin = b * block;
             const std::size_t count = std::min(block, n_pairs - begin);
-            Lanes lanes;
-            gather(p, t, begin, count, lanes);
-            kernel(law_, dt, count, lanes);
-            scatter(lanes, begin, count, t);
+            Geometry g;
+            Lanes l;
+            gather_positions(p, t, begin, count, g);
+            geometry_kernel(count, g);
+            const std::size_t touching = gather_touching(p, t, begin, count, g, l);
+            kernel(law_, dt, touching, l);
+            scatter(g, l, begin, count, touching, t);
         }
     }
 
@@ -49,35 +53,75 @@ private:
     static constexpr std::size_t block = 64;
     using V = PlainVec3;
 
-    /// Per-block inputs and outputs, one array per component.
+    /// Geometry of every pair of a block, one array per component.
+    struct Geometry {
+        double d[3][block]; ///< x_j - x_i in; unit normal out
+        double ri[block], rj[block];
+        double gap[block];            ///< out
+        std::uint8_t touching[block]; ///< out: gap < 0
+        std::uint8_t pair_of[block];  ///< out: pair (in the block) of lane k
+    };
+
+    /// Inputs and outputs of the touching pairs of a block, packed (lane k = pair pair_of[k]).
     struct Lanes {
-        double d[3][block];     ///< x_j - x_i in; normal out
+        double n[3][block];     ///< unit normal
         double v_rel[3][block]; ///< v_j - v_i
         double wi[3][block], wj[3][block];
         double ri[block], rj[block];
+        double overlap[block];
         double n_old[3][block]; ///< normal of the previous step
         double shear[3][block]; ///< shear spring, in and out
-        double gap[block];      ///< out
         double force[3][block]; ///< out: force on j
         double n_cross_f[3][block];
-        double half_overlap[block];
     };
 
-    static void gather(const ParticleStore& p, const ContactTable& t, std::size_t begin,
-                       std::size_t count, Lanes& l) {
+    static void gather_positions(const ParticleStore& p, const ContactTable& t, std::size_t begin,
+                                 std::size_t count, Geometry& g) {
         for (std::size_t k = 0; k < count; ++k) {
             const std::size_t c = begin + k, i = t.i[c], j = t.j[c];
-            for (int a = 0; a < 3; ++a) {
-                l.d[a][k] = p.x[j][a] - p.x[i][a];
-                l.v_rel[a][k] = p.v[j][a] - p.v[i][a];
-                l.wi[a][k] = p.w[i][a];
-                l.wj[a][k] = p.w[j][a];
-                l.n_old[a][k] = t.normal[c][a];
-                l.shear[a][k] = t.shear[c][a];
-            }
-            l.ri[k] = p.radius[i];
-            l.rj[k] = p.radius[j];
+            for (int a = 0; a < 3; ++a) g.d[a][k] = p.x[j][a] - p.x[i][a];
+            g.ri[k] = p.radius[i];
+            g.rj[k] = p.radius[j];
         }
+    }
+
+    static void geometry_kernel(std::size_t count, Geometry& g) {
+#pragma GCC ivdep
+        for (std::size_t k = 0; k < count; ++k) {
+            const V d = V::lane(g.d, k);
+            const double dist = std::sqrt(dot(d, d));
+            const double gap = dist - g.ri[k] - g.rj[k];
+            ((1.0 / dist) * d).to_lane(g.d, k);
+            g.gap[k] = gap;
+            g.touching[k] = gap < 0.0;
+        }
+    }
+
+    /// Packs the touching pairs' inputs into lanes; returns how many there are. Branch-free:
+    /// touching and separated pairs interleave at random.
+    static std::size_t gather_touching(const ParticleStore& p, const ContactTable& t,
+                                       std::size_t begin, std::size_t count, Geometry& g,
+                                       Lanes& l) {
+        std::size_t m = 0;
+        for (std::size_t k = 0; k < count; ++k) {
+            g.pair_of[m] = static_cast<std::uint8_t>(k);
+            m += g.touching[k];
+        }
+        for (std::size_t q = 0; q < m; ++q) {
+            const std::size_t k = g.pair_of[q], c = begin + k, i = t.i[c], j = t.j[c];
+            for (int a = 0; a < 3; ++a) {
+                l.n[a][q] = g.d[a][k];
+                l.v_rel[a][q] = p.v[j][a] - p.v[i][a];
+                l.wi[a][q] = p.w[i][a];
+                l.wj[a][q] = p.w[j][a];
+                l.n_old[a][q] = t.normal[c][a];
+                l.shear[a][q] = t.shear[c][a];
+            }
+            l.ri[q] = g.ri[k];
+            l.rj[q] = g.rj[k];
+            l.overlap[q] = -g.gap[k];
+        }
+        return m;
     }
 
     static void kernel(const Law& law_ref, double dt, std::size_t count, Lanes& l) {
@@ -87,10 +131,7 @@ private:
         const Law law = law_ref;
 #pragma GCC ivdep
         for (std::size_t k = 0; k < count; ++k) {
-            const V d = V::lane(l.d, k);
-            const double dist = std::sqrt(dot(d, d));
-            const double gap = dist - l.ri[k] - l.rj[k];
-            const V n = (1.0 / dist) * d;
+            const V n = V::lane(l.n, k);
             const V wi = V::lane(l.wi, k), wj = V::lane(l.wj, k);
             // Rotate the spring with the contact plane: tilt of the normal, then the mean spin
             // about it; project onto the new plane and keep the magnitude (a zero spring stays
@@ -104,35 +145,37 @@ private:
             s = (s_new2 > 0.0 ? std::sqrt(s_norm2 / s_new2) : 1.0) * s;
             // Tangential displacement of the contact point; arms = radius - overlap / 2 (the
             // gather uses the same arms for the torques).
-            const double overlap = -gap;
+            const double overlap = l.overlap[k];
             const V vrel = V::lane(l.v_rel, k) - (l.rj[k] - 0.5 * overlap) * cross(wj, n) -
                            (l.ri[k] - 0.5 * overlap) * cross(wi, n);
             const V du = dt * (vrel - dot(vrel, n) * n);
-            V f = law.eval(l.ri[k], l.rj[k], overlap, n, du, s);
-            // Not touching: no force, and the shear history ends.
-            const double touching = gap < 0.0 ? 1.0 : 0.0;
-            f = touching * f;
-            n.to_lane(l.d, k);
-            l.gap[k] = gap;
-            (touching * s).to_lane(l.shear, k);
+            const V f = law.eval(l.ri[k], l.rj[k], overlap, n, du, s);
+            s.to_lane(l.shear, k);
             f.to_lane(l.force, k);
             cross(n, f).to_lane(l.n_cross_f, k);
-            l.half_overlap[k] = touching * 0.5 * overlap;
         }
     }
 
-    static void scatter(const Lanes& l, std::size_t begin, std::size_t count, ContactTable& t) {
+    /// Writes every pair's geometry, and its spring and load: the kernel's for touching pairs,
+    /// zero for the others (their shear history ends).
+    static void scatter(const Geometry& g, const Lanes& l, std::size_t begin, std::size_t count,
+                        std::size_t touching, ContactTable& t) {
         for (std::size_t k = 0; k < count; ++k) {
             const std::size_t c = begin + k;
+            for (int a = 0; a < 3; ++a) t.normal[c][a] = g.d[a][k];
+            t.gap[c] = g.gap[k];
+            t.shear[c].setZero();
+            t.load[c] = PairLoad{};
+        }
+        for (std::size_t q = 0; q < touching; ++q) {
+            const std::size_t c = begin + g.pair_of[q];
             PairLoad& load = t.load[c];
             for (int a = 0; a < 3; ++a) {
-                t.normal[c][a] = l.d[a][k];
-                t.shear[c][a] = l.shear[a][k];
-                load.force[a] = l.force[a][k];
-                load.n_cross_f[a] = l.n_cross_f[a][k];
+                t.shear[c][a] = l.shear[a][q];
+                load.force[a] = l.force[a][q];
+                load.n_cross_f[a] = l.n_cross_f[a][q];
             }
-            t.gap[c] = l.gap[k];
-            load.half_overlap = l.half_overlap[k];
+            load.half_overlap = 0.5 * l.overlap[q];
         }
     }
 

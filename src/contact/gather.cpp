@@ -12,9 +12,11 @@ void gather_pair_forces(ParticleStore& p, const ContactTable& t) {
             const std::uint32_t e = t.csr_contact[k];
             const std::uint32_t c = ContactTable::csr_pair(e);
             const PairLoad& l = t.load[c];
-            // Force on j, its opposite on i; a sign, not a branch (which side a sphere is on
-            // changes at random from entry to entry).
-            f += (ContactTable::csr_is_j(e) ? 1.0 : -1.0) * l.force;
+            // Force on j, its opposite on i; a sign computed, not selected (GCC turned the
+            // select into a branch, which mispredicts every other entry: which side a sphere
+            // is on changes at random, and each miss also stalls the loads of the next ones).
+            const double sign = double(2 * int(e & 1u) - 1);
+            f += sign * l.force;
             // Torque of the contact force about the centre: arm along the normal to the
             // contact point, radius minus half the overlap.
             tq -= (p.radius[s] - l.half_overlap) * l.n_cross_f;
