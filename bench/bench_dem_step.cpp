@@ -90,6 +90,20 @@ void BM_DemStep(benchmark::State& state) {
 }
 BENCHMARK(BM_DemStep)->Unit(benchmark::kMillisecond)->MinTime(3.0);
 
+// A step that rebuilds the neighbour lists (cell grid, pair merge, CSR, wall candidates):
+// minus BM_DemStep, the cost of one rebuild, to weigh against the skin's pairs per step.
+void BM_DemStepWithRebuild(benchmark::State& state) {
+    Simulation sim = load_sample();
+    for (int s = 0; s < 200; ++s) sim.advance();
+    for (auto _ : state) {
+        sim.neighbors.invalidate();
+        sim.advance();
+    }
+    state.SetItemsProcessed(state.iterations() * long(sim.particles.size()));
+    state.counters["pairs"] = double(sim.pairs.size());
+}
+BENCHMARK(BM_DemStepWithRebuild)->Unit(benchmark::kMillisecond)->MinTime(1.0);
+
 } // namespace
 
 BENCHMARK_MAIN();

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <omp.h>
 
 namespace pendular {
 
@@ -52,34 +53,65 @@ void CellGrid::pairs_within(const std::vector<Vec3>& x, const std::vector<double
                             std::vector<std::uint32_t>& out_j) const {
     out_i.clear();
     out_j.clear();
-    std::vector<std::uint32_t> found;
-    for (std::size_t i = 0; i < x.size(); ++i) {
-        found.clear();
-        const auto c = cell_of(x[i]);
-        for (int dz = -1; dz <= 1; ++dz) {
-            const int cz = c[2] + dz;
-            if (cz < 0 || cz >= dims_[2]) continue;
-            for (int dy = -1; dy <= 1; ++dy) {
-                const int cy = c[1] + dy;
-                if (cy < 0 || cy >= dims_[1]) continue;
-                for (int dx = -1; dx <= 1; ++dx) {
-                    const int cx = c[0] + dx;
-                    if (cx < 0 || cx >= dims_[0]) continue;
-                    const std::size_t k = (std::size_t(cz) * dims_[1] + cy) * dims_[0] + cx;
-                    for (std::uint32_t s = cell_start_[k]; s < cell_start_[k + 1]; ++s) {
-                        const std::uint32_t jj = cell_items_[s];
-                        if (jj <= i) continue;
-                        const double cut = radius[i] + radius[jj] + extra;
-                        if ((x[jj] - x[i]).squaredNorm() < cut * cut) found.push_back(jj);
+    const std::size_t n = x.size();
+    if (n == 0) return;
+    const double* __restrict xs = x.data()->data();
+    const double* __restrict r = radius.data();
+    const std::uint32_t* __restrict items = cell_items_.data();
+    // Each thread lists the pairs of a contiguous range of spheres; the ranges are joined in
+    // order, so the list is the same for any thread count.
+    std::vector<std::vector<std::uint32_t>> part_i, part_j;
+#pragma omp parallel
+    {
+        const std::size_t t = std::size_t(omp_get_thread_num());
+        const std::size_t nt = std::size_t(omp_get_num_threads());
+#pragma omp single
+        {
+            part_i.resize(nt);
+            part_j.resize(nt);
+        }
+        std::vector<std::uint32_t>& oi = part_i[t];
+        std::vector<std::uint32_t>& oj = part_j[t];
+        std::vector<std::uint32_t> found;
+        for (std::size_t i = n * t / nt; i < n * (t + 1) / nt; ++i) {
+            const auto c = cell_of(x[i]);
+            const double xi = xs[3 * i], yi = xs[3 * i + 1], zi = xs[3 * i + 2];
+            const double ri = r[i] + extra;
+            std::size_t m = 0;
+            for (int dz = -1; dz <= 1; ++dz) {
+                const int cz = c[2] + dz;
+                if (cz < 0 || cz >= dims_[2]) continue;
+                for (int dy = -1; dy <= 1; ++dy) {
+                    const int cy = c[1] + dy;
+                    if (cy < 0 || cy >= dims_[1]) continue;
+                    // The three cells along x are contiguous in the item list.
+                    const int cx0 = std::max(c[0] - 1, 0), cx1 = std::min(c[0] + 1, dims_[0] - 1);
+                    const std::size_t row = (std::size_t(cz) * dims_[1] + cy) * dims_[0];
+                    const std::uint32_t first = cell_start_[row + cx0];
+                    const std::uint32_t last = cell_start_[row + cx1 + 1];
+                    if (found.size() < m + (last - first)) found.resize(2 * (m + last - first));
+                    std::uint32_t* __restrict out = found.data();
+                    // Branch-free: near and far candidates interleave at random.
+                    for (std::uint32_t s = first; s < last; ++s) {
+                        const std::uint32_t jj = items[s];
+                        const double dx = xs[3 * jj] - xi, dy2 = xs[3 * jj + 1] - yi,
+                                     dz2 = xs[3 * jj + 2] - zi;
+                        const double cut = ri + r[jj];
+                        out[m] = jj;
+                        m += (jj > i) & (dx * dx + dy2 * dy2 + dz2 * dz2 < cut * cut);
                     }
                 }
             }
+            std::sort(found.begin(), found.begin() + std::ptrdiff_t(m));
+            for (std::size_t k = 0; k < m; ++k) {
+                oi.push_back(static_cast<std::uint32_t>(i));
+                oj.push_back(found[k]);
+            }
         }
-        std::sort(found.begin(), found.end());
-        for (auto jj : found) {
-            out_i.push_back(static_cast<std::uint32_t>(i));
-            out_j.push_back(jj);
-        }
+    }
+    for (std::size_t t = 0; t < part_i.size(); ++t) {
+        out_i.insert(out_i.end(), part_i[t].begin(), part_i[t].end());
+        out_j.insert(out_j.end(), part_j[t].begin(), part_j[t].end());
     }
 }
 
