@@ -5,9 +5,10 @@
 // (env PENDULAR_BENCH_PACKING); PENDULAR_BENCH_TILE=a,b,c replicates it a x b x c times
 // to make larger dense samples; PENDULAR_BENCH_WET=1 adds the capillary pass (10 kPa suction,
 // bridges at every contact); PENDULAR_BENCH_SKIN sets the Verlet skin (fraction of the mean
-// radius, default 0.3). Threads: OMP_NUM_THREADS. See bench/README.md.
+// radius, default: that of `pendular run`). Threads: OMP_NUM_THREADS. See bench/README.md.
 #include "capillary/capillary_pass.hpp"
 #include "contact/registry.hpp"
+#include "drivers/experiment.hpp"
 #include "drivers/packing_file.hpp"
 #include "drivers/protocol.hpp"
 #include "drivers/sample_generator.hpp"
@@ -55,7 +56,7 @@ Simulation load_sample() {
     for (double r : sim.particles.radius) r_mean += r;
     r_mean /= double(sim.particles.size());
     const char* skin = std::getenv("PENDULAR_BENCH_SKIN");
-    sim.neighbors.set_skin((skin ? std::atof(skin) : 0.3) * r_mean);
+    sim.neighbors.set_skin((skin ? std::atof(skin) : DemConfig{}.verlet_skin) * r_mean);
     if (const char* wet = std::getenv("PENDULAR_BENCH_WET"); wet && std::string(wet) == "1") {
         // The paper's capillary law (10 kPa suction) with a bridge at every contact.
         capillary::CapillaryPassSpec spec;

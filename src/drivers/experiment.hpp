@@ -37,7 +37,7 @@ struct DemConfig {
     // numerics
     double timestep_safety = 0.5; ///< fraction of the critical step (-)
     double time_step = 0.0;       ///< s; 0 = automatic
-    double verlet_skin = 0.3;     ///< Verlet skin as a fraction of the mean radius (-)
+    double verlet_skin = 0.1;     ///< Verlet skin as a fraction of the mean radius (-)
     bool density_scaling = false; ///< equalise the spheres' critical steps by scaling inertia
     double servo_gain = 0.25;     ///< wall servo gain (-)
     long max_stage_steps = 20000000;

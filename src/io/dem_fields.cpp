@@ -43,7 +43,7 @@ const std::vector<FieldSpec>& dem_fields() {
         {"protocol.max_stage_steps", T::Integer, "-", std::int64_t{20000000}, 1, 1e12, false, {}, "a stage running longer stops the run with a diagnostic"},
         {"numerics.timestep_safety", T::Real, "-", 0.5, 0, 1, true, {}, "time step as a fraction of the critical step"},
         {"numerics.time_step", T::Real, "s", 0.0, 0, 1, false, {}, "fixed time step (0 = automatic); rejected above the critical step"},
-        {"numerics.verlet_skin", T::Real, "-", 0.3, 0, 5, true, {}, "Verlet skin as a fraction of the mean radius"},
+        {"numerics.verlet_skin", T::Real, "-", 0.1, 0, 5, true, {}, "Verlet skin as a fraction of the mean radius"},
         {"numerics.density_scaling", T::Boolean, "-", false, 0, 0, false, {}, "scale inertia so every sphere has the largest sphere's critical step (quasi-static)"},
         {"numerics.servo_gain", T::Real, "-", 0.25, 0, 1, true, {}, "wall servo gain"},
         {"numerics.check_every", T::Integer, "steps", std::int64_t{50}, 1, 1e6, false, {}, "steps between equilibrium and blow-up checks"},

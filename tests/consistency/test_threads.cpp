@@ -10,9 +10,10 @@
 using namespace pendular;
 
 namespace {
-Simulation run_steps(int threads, int steps) {
+Simulation run_steps(int threads, int steps, double skin = DemConfig{}.verlet_skin) {
     omp_set_num_threads(threads);
     DemConfig c;
+    c.verlet_skin = skin;
     c.cloud.spheres = 300;
     c.cloud.seed = 11;
     Simulation sim = build_simulation(c);
@@ -44,6 +45,20 @@ TEST(Threads, OneAndTwoThreadsBitwiseIdentical) {
     EXPECT_TRUE(same_bits(a.particles.v, b.particles.v));
     EXPECT_TRUE(same_bits(a.particles.w, b.particles.w));
     EXPECT_TRUE(same_bits(a.pairs.shear, b.pairs.shear));
+    EXPECT_EQ(a.walls.force, b.walls.force);
+    omp_set_num_threads(omp_get_num_procs());
+}
+
+// The Verlet skin only decides how many separated pairs the list carries and how often it is
+// rebuilt: the spheres see the same contacts in the same order, so the numbers are the same.
+TEST(Threads, VerletSkinDoesNotChangeResults) {
+    const Simulation a = run_steps(2, 8000, 0.3);
+    const Simulation b = run_steps(2, 8000, 0.02);
+    EXPECT_GT(a.pairs.size(), b.pairs.size()) << "the skins must give different lists";
+    EXPECT_GT(b.neighbors.rebuilds(), a.neighbors.rebuilds());
+    EXPECT_TRUE(same_bits(a.particles.x, b.particles.x));
+    EXPECT_TRUE(same_bits(a.particles.v, b.particles.v));
+    EXPECT_TRUE(same_bits(a.particles.w, b.particles.w));
     EXPECT_EQ(a.walls.force, b.walls.force);
     omp_set_num_threads(omp_get_num_procs());
 }
