@@ -82,10 +82,6 @@ private:
             for (int a = 0; a < 3; ++a) g.d[a][k] = p.x[j][a] - p.x[i][a];
             g.ri[k] = p.radius[i];
             g.rj[k] = p.radius[j];
-            // The touching pairs read j's velocities next (gather_touching): start fetching them
-            // now (a pair's j is anywhere nearby, and the wait for it was most of that loop).
-            __builtin_prefetch(p.v[j].data());
-            __builtin_prefetch(p.w[j].data());
         }
     }
 
@@ -111,23 +107,15 @@ private:
             g.pair_of[m] = static_cast<std::uint8_t>(k);
             m += g.touching[k];
         }
-        // Raw pointers: through the vectors the compiler reloads every data pointer after each
-        // store into the lanes (it cannot prove that they do not overlap).
-        const double* __restrict v = p.v.data()->data();
-        const double* __restrict w = p.w.data()->data();
-        const double* __restrict n_old = t.normal.data()->data();
-        const double* __restrict shear = t.shear.data()->data();
-        const std::uint32_t* __restrict first = t.i.data();
-        const std::uint32_t* __restrict second = t.j.data();
         for (std::size_t q = 0; q < m; ++q) {
-            const std::size_t k = g.pair_of[q], c = begin + k, i = first[c], j = second[c];
+            const std::size_t k = g.pair_of[q], c = begin + k, i = t.i[c], j = t.j[c];
             for (int a = 0; a < 3; ++a) {
                 l.n[a][q] = g.d[a][k];
-                l.v_rel[a][q] = v[3 * j + a] - v[3 * i + a];
-                l.wi[a][q] = w[3 * i + a];
-                l.wj[a][q] = w[3 * j + a];
-                l.n_old[a][q] = n_old[3 * c + a];
-                l.shear[a][q] = shear[3 * c + a];
+                l.v_rel[a][q] = p.v[j][a] - p.v[i][a];
+                l.wi[a][q] = p.w[i][a];
+                l.wj[a][q] = p.w[j][a];
+                l.n_old[a][q] = t.normal[c][a];
+                l.shear[a][q] = t.shear[c][a];
             }
             l.ri[q] = g.ri[k];
             l.rj[q] = g.rj[k];
