@@ -19,6 +19,7 @@ endfunction()
 
 # ---- core / io ----
 pendular_test(test_parameters unit LIBS pendular_io SOURCES unit/test_parameters.cpp)
+pendular_test(test_thread_balance unit LIBS pendular_core SOURCES unit/test_thread_balance.cpp)
 
 # ---- dem ----
 pendular_test(test_contact_law unit LIBS pendular_drivers SOURCES unit/test_contact_law.cpp)

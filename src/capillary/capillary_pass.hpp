@@ -15,6 +15,7 @@
 /// ruptures in the pair's own slot; a serial pass in pair order then allocates and frees law
 /// states, so the result is the same for any thread count.
 #include "capillary/bridge_law.hpp"
+#include "core/thread_balance.hpp"
 #include "neighbor/force_pass.hpp"
 
 #include <algorithm>
@@ -107,37 +108,40 @@ public:
         const double creation = creation_gap_;
         const std::size_t n_blocks = (n + block - 1) / block;
         block_events_.assign(n_blocks, 0);
-        int any = 0;
-#pragma omp parallel for schedule(static) reduction(| : any)
-        for (std::size_t b = 0; b < n_blocks; ++b) {
-            const std::size_t begin = b * block, end = std::min(n, begin + block);
-            // Branch-free sweep (bridged, touching, stretched and broken pairs interleave at
-            // random): a bridge at contact or overlap has its constant force; the stretched
-            // ones are listed for the curve evaluation; creations and ruptures are flagged.
-            std::array<std::uint32_t, block> stretched;
-            std::size_t count = 0;
-            int events = 0;
-            for (std::size_t c = begin; c < end; ++c) {
-                const double gap = t.gap[c];
-                const bool bridged = t.bridge[c] != 0;
-                const bool broken = bridged & (gap > t.rupture_gap[c]);
-                const bool holds = bridged & !broken;
-                stretched[count] = static_cast<std::uint32_t>(c);
-                count += holds & (gap > 0.0);
-                t.f_cap[c] = (holds & (gap <= 0.0)) ? t.f_cap_contact[c] : 0.0;
-                const std::uint8_t event =
-                    broken ? rupture_event : ((!bridged & (gap <= creation)) ? create_event : 0);
-                event_[c] = event;
-                events |= event;
+        balanced_for(balance_, n_blocks, [&](std::size_t first, std::size_t last) {
+            for (std::size_t b = first; b < last; ++b) {
+                const std::size_t begin = b * block, end = std::min(n, begin + block);
+                // Branch-free sweep (bridged, touching, stretched and broken pairs interleave at
+                // random): a bridge at contact or overlap has its constant force; the stretched
+                // ones are listed for the curve evaluation; creations and ruptures are flagged.
+                std::array<std::uint32_t, block> stretched;
+                std::size_t count = 0;
+                int events = 0;
+                for (std::size_t c = begin; c < end; ++c) {
+                    const double gap = t.gap[c];
+                    const bool bridged = t.bridge[c] != 0;
+                    const bool broken = bridged & (gap > t.rupture_gap[c]);
+                    const bool holds = bridged & !broken;
+                    stretched[count] = static_cast<std::uint32_t>(c);
+                    count += holds & (gap > 0.0);
+                    t.f_cap[c] = (holds & (gap <= 0.0)) ? t.f_cap_contact[c] : 0.0;
+                    const std::uint8_t event =
+                        broken ? rupture_event
+                               : ((!bridged & (gap <= creation)) ? create_event : 0);
+                    event_[c] = event;
+                    events |= event;
+                }
+                for (std::size_t k = 0; k < count; ++k) {
+                    const std::uint32_t c = stretched[k];
+                    t.f_cap[c] = Mode::eval_force(states_[t.bridge_slot[c]], t.gap[c]);
+                }
+                for (std::size_t c = begin; c < end; ++c)
+                    t.load[c].force -= t.f_cap[c] * t.normal[c];
+                block_events_[b] = events != 0;
             }
-            for (std::size_t k = 0; k < count; ++k) {
-                const std::uint32_t c = stretched[k];
-                t.f_cap[c] = Mode::eval_force(states_[t.bridge_slot[c]], t.gap[c]);
-            }
-            for (std::size_t c = begin; c < end; ++c) t.load[c].force -= t.f_cap[c] * t.normal[c];
-            block_events_[b] = events != 0;
-            any |= events;
-        }
+        });
+        const bool any =
+            std::find(block_events_.begin(), block_events_.end(), 1) != block_events_.end();
         if (any) apply_events(p, t);
     }
 
@@ -221,6 +225,7 @@ private:
     std::vector<std::uint8_t> block_events_; ///< 1 where a block flagged an event this step
     std::uint64_t generation_ = 0;
     long created_ = 0, ruptured_ = 0;
+    ThreadBalance balance_; ///< per-thread ranges of blocks (results do not depend on them)
 };
 
 /// What a run's capillary pass is built from (SI, theta in degrees).

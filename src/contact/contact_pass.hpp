@@ -13,6 +13,7 @@
 /// docs/decisions/simd-contact-pass.md.
 #include "contact/contact_force_pass.hpp"
 #include "core/plain_vec3.hpp"
+#include "core/thread_balance.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -35,18 +36,19 @@ public:
     void compute(const ParticleStore& p, ContactTable& t, double dt) override {
         const std::size_t n_pairs = t.size();
         const std::size_t n_blocks = (n_pairs + block - 1) / block;
-#pragma omp parallel for schedule(static)
-        for (std::size_t b = 0; b < n_blocks; ++b) {
-            const std::size_t begin = b * block;
-            const std::size_t count = std::min(block, n_pairs - begin);
-            Geometry g;
-            Lanes l;
-            gather_positions(p, t, begin, count, g);
-            geometry_kernel(count, g);
-            const std::size_t touching = gather_touching(p, t, begin, count, g, l);
-            kernel(law_, dt, touching, l);
-            scatter(g, l, begin, count, touching, t);
-        }
+        balanced_for(balance_, n_blocks, [&](std::size_t first, std::size_t last) {
+            for (std::size_t b = first; b < last; ++b) {
+                const std::size_t begin = b * block;
+                const std::size_t count = std::min(block, n_pairs - begin);
+                Geometry g;
+                Lanes l;
+                gather_positions(p, t, begin, count, g);
+                geometry_kernel(count, g);
+                const std::size_t touching = gather_touching(p, t, begin, count, g, l);
+                kernel(law_, dt, touching, l);
+                scatter(g, l, begin, count, touching, t);
+            }
+        });
     }
 
 private:
@@ -181,6 +183,7 @@ private:
 
     ContactParams params_;
     Law law_;
+    ThreadBalance balance_; ///< per-thread ranges of blocks (results do not depend on them)
 };
 
 } // namespace pendular

@@ -3,27 +3,32 @@
 namespace pendular {
 
 void gather_pair_forces(ParticleStore& p, const ContactTable& t) {
-    const std::size_t n = p.size();
-#pragma omp parallel for schedule(static)
-    for (std::size_t s = 0; s < n; ++s) {
-        Vec3 f = Vec3::Zero();
-        Vec3 tq = Vec3::Zero();
-        for (std::uint32_t k = t.csr_offset[s]; k < t.csr_offset[s + 1]; ++k) {
-            const std::uint32_t e = t.csr_contact[k];
-            const std::uint32_t c = ContactTable::csr_pair(e);
-            const PairLoad& l = t.load[c];
-            // Force on j, its opposite on i; a sign computed, not selected (GCC turned the
-            // select into a branch, which mispredicts every other entry: which side a sphere
-            // is on changes at random, and each miss also stalls the loads of the next ones).
-            const double sign = double(2 * int(e & 1u) - 1);
-            f += sign * l.force;
-            // Torque of the contact force about the centre: arm along the normal to the
-            // contact point, radius minus half the overlap.
-            tq -= (p.radius[s] - l.half_overlap) * l.n_cross_f;
+    ThreadBalance equal;
+    gather_pair_forces(p, t, equal);
+}
+
+void gather_pair_forces(ParticleStore& p, const ContactTable& t, ThreadBalance& balance) {
+    balanced_for(balance, p.size(), [&](std::size_t first, std::size_t last) {
+        for (std::size_t s = first; s < last; ++s) {
+            Vec3 f = Vec3::Zero();
+            Vec3 tq = Vec3::Zero();
+            for (std::uint32_t k = t.csr_offset[s]; k < t.csr_offset[s + 1]; ++k) {
+                const std::uint32_t e = t.csr_contact[k];
+                const std::uint32_t c = ContactTable::csr_pair(e);
+                const PairLoad& l = t.load[c];
+                // Force on j, its opposite on i; a sign computed, not selected (GCC turned the
+                // select into a branch, which mispredicts every other entry: which side a sphere
+                // is on changes at random, and each miss also stalls the loads of the next ones).
+                const double sign = double(2 * int(e & 1u) - 1);
+                f += sign * l.force;
+                // Torque of the contact force about the centre: arm along the normal to the
+                // contact point, radius minus half the overlap.
+                tq -= (p.radius[s] - l.half_overlap) * l.n_cross_f;
+            }
+            p.f[s] = f;
+            p.torque[s] = tq;
         }
-        p.f[s] = f;
-        p.torque[s] = tq;
-    }
+    });
 }
 
 } // namespace pendular

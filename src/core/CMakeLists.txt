@@ -5,6 +5,7 @@ add_library(pendular_core STATIC
   particle_store.cpp
   wall_set.cpp
   integrator.cpp
+  thread_balance.cpp
   step_guard.cpp
 )
 target_include_directories(pendular_core PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>

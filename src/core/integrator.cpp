@@ -17,23 +17,23 @@ inline double damped(double force, double v_mid, double damping) {
 } // namespace
 
 void leapfrog_step(ParticleStore& p, double dt, double damping) {
-    const std::size_t n = p.size();
-    if (n == 0) return;
-    // Raw component pointers (a Vec3 array is 3 n packed doubles): through the vectors the
-    // compiler must reload every data pointer after each store, and the loop stays scalar.
-    double* __restrict x = p.x.data()->data();
-    double* __restrict v = p.v.data()->data();
-    double* __restrict w = p.w.data()->data();
-    const double* __restrict f = p.f.data()->data();
-    const double* __restrict tq = p.torque.data()->data();
-    const double* __restrict inv_mass = p.inv_mass.data();
-    const double* __restrict inv_inertia = p.inv_inertia.data();
-    // Blocks of spheres: the per-sphere inverse masses spread to one per component, then one
-    // flat loop over the block's components that the compiler runs on several at once.
-    constexpr std::size_t block = 64;
-    const std::size_t n_blocks = (n + block - 1) / block;
-#pragma omp parallel for schedule(static)
-    for (std::size_t b = 0; b < n_blocks; ++b) {
+    ThreadBalance equal;
+    leapfrog_step(p, dt, damping, equal);
+}
+
+namespace {
+constexpr std::size_t block = 64;
+
+/// Spheres of blocks [first_block, last_block): each block's inverse masses spread to one per
+/// component, then one flat loop over its components that the compiler runs on several at
+/// once. Raw component pointers (a Vec3 array is 3 n packed doubles), passed as parameters:
+/// through the vectors or a lambda's captures the compiler must reload every pointer after
+/// each store, and the loop stays scalar.
+void integrate_blocks(std::size_t first_block, std::size_t last_block, std::size_t n, double dt,
+                      double damping, double* __restrict x, double* __restrict v,
+                      double* __restrict w, const double* __restrict f, const double* __restrict tq,
+                      const double* __restrict inv_mass, const double* __restrict inv_inertia) {
+    for (std::size_t b = first_block; b < last_block; ++b) {
         const std::size_t first = b * block, count = std::min(block, n - first);
         double im[3 * block], ii[3 * block];
         for (std::size_t s = 0; s < count; ++s)
@@ -51,6 +51,18 @@ void leapfrog_step(ParticleStore& p, double dt, double damping) {
             x[q0 + q] += dt * v[q0 + q];
         }
     }
+}
+} // namespace
+
+void leapfrog_step(ParticleStore& p, double dt, double damping, ThreadBalance& balance) {
+    const std::size_t n = p.size();
+    if (n == 0) return;
+    const std::size_t n_blocks = (n + block - 1) / block;
+    balanced_for(balance, n_blocks, [&](std::size_t first_block, std::size_t last_block) {
+        integrate_blocks(first_block, last_block, n, dt, damping, p.x.data()->data(),
+                         p.v.data()->data(), p.w.data()->data(), p.f.data()->data(),
+                         p.torque.data()->data(), p.inv_mass.data(), p.inv_inertia.data());
+    });
 }
 
 double critical_time_step(const ParticleStore& p, double young_modulus) {

@@ -2,6 +2,7 @@
 /// Leapfrog (velocity Verlet in kick-drift form) integration of sphere translations and
 /// rotations with Cundall's local non-viscous damping (spec section 2).
 #include "core/particle_store.hpp"
+#include "core/thread_balance.hpp"
 
 namespace pendular {
 
@@ -9,6 +10,9 @@ namespace pendular {
 /// the paper, section 3). Cundall damping scales each force component by
 /// (1 - damping * sign(F_k * v_k)) with v evaluated at mid-step, so it removes energy only
 /// when the force does work. Spheres carry no orientation: no rolling resistance is modelled.
+/// `balance` sizes the threads' ranges of spheres (it does not change the result).
+void leapfrog_step(ParticleStore& p, double dt, double damping, ThreadBalance& balance);
+/// The same with equal ranges.
 void leapfrog_step(ParticleStore& p, double dt, double damping);
 
 /// Critical time step (s) of the stiffest mass-spring pair: min over spheres of

@@ -20,7 +20,7 @@ void Simulation::compute_forces() {
     neighbors.update(particles, walls, pairs, wall_contacts);
     contact->compute(particles, pairs, dt);
     for (auto& pass : extra_passes) pass->compute(particles, pairs, dt);
-    gather_pair_forces(particles, pairs);
+    gather_pair_forces(particles, pairs, gather_balance_);
     apply_wall_contacts(particles, walls, wall_contacts, contact->params());
 }
 
@@ -30,7 +30,7 @@ void Simulation::update_diagnostics() {
 
 void Simulation::advance() {
     compute_forces();
-    leapfrog_step(particles, dt, damping);
+    leapfrog_step(particles, dt, damping, integrate_balance_);
     move_walls();
     time += dt;
     ++step;

@@ -3,6 +3,7 @@
 /// integration). No global state: several simulations can live side by side.
 #include "contact/contact_force_pass.hpp"
 #include "core/particle_store.hpp"
+#include "core/thread_balance.hpp"
 #include "core/wall_set.hpp"
 #include "neighbor/contact_table.hpp"
 #include "neighbor/neighbor_list.hpp"
@@ -48,6 +49,7 @@ public:
 
 private:
     void move_walls();
+    ThreadBalance gather_balance_, integrate_balance_; ///< threads' sphere ranges
 };
 
 } // namespace pendular
