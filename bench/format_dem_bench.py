@@ -2,9 +2,14 @@
 import json
 import sys
 
-b = json.load(sys.stdin)["benchmarks"][0]
+results = json.load(sys.stdin)["benchmarks"]
 threads, wet, rss_file = sys.argv[1:4]
 rss_mib = int(open(rss_file).read().split()[-1]) / 1024
+b = results[0]
 print(f"{b['spheres']:>7.0f} spheres  threads {threads}  wet {wet}  {b['real_time']:8.3f} ms/step "
       f"(cpu {b['cpu_time']:.3f})  {b['items_per_second'] / 1e6:6.2f} M particle-steps/s  "
       f"({b['contacts']:.0f} contacts, {b['pairs']:.0f} pairs)  peak RSS {rss_mib:.0f} MiB")
+for r in results[1:]:
+    if r["name"].startswith("BM_DemStepWithRebuild"):
+        print(f"{'':>7} a step with a neighbour rebuild: {r['real_time']:.3f} ms "
+              f"(one rebuild ~ {r['real_time'] - b['real_time']:.3f} ms)")
