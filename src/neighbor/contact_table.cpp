@@ -32,32 +32,47 @@ void ContactTable::build_csr(std::size_t n_spheres) {
     }
 }
 
+namespace {
+constexpr std::uint32_t no_pair = 0xFFFFFFFFu;
+
+/// v[c] <- old v[from[c]] (or `zero` for a new pair), built in `scratch` and swapped in: the
+/// old storage becomes the scratch of the next array of the same type, so that rebuilds reuse
+/// memory instead of allocating (and page-faulting) a new table every time.
+template <class T>
+void remap(std::vector<T>& v, std::vector<T>& scratch, const std::vector<std::uint32_t>& from,
+           const T& zero) {
+    scratch.resize(from.size());
+    for (std::size_t c = 0; c < from.size(); ++c)
+        scratch[c] = from[c] != no_pair ? v[from[c]] : zero;
+    v.swap(scratch);
+}
+} // namespace
+
 void ContactTable::merge_pairs(const std::vector<std::uint32_t>& new_i,
                                const std::vector<std::uint32_t>& new_j, std::size_t n_spheres) {
-    ContactTable next;
-    next.resize(new_i.size());
-    next.i = new_i;
-    next.j = new_j;
     // Both lists are sorted by (i, j): a two-pointer walk finds the surviving pairs.
+    merge_from_.resize(new_i.size());
     std::size_t o = 0;
     const std::size_t n_old = size();
-    for (std::size_t c = 0; c < next.size(); ++c) {
+    for (std::size_t c = 0; c < new_i.size(); ++c) {
         const std::uint64_t key = (std::uint64_t(new_i[c]) << 32) | new_j[c];
         while (o < n_old && ((std::uint64_t(i[o]) << 32) | j[o]) < key) ++o;
-        if (o < n_old && ((std::uint64_t(i[o]) << 32) | j[o]) == key) {
-            next.normal[c] = normal[o];
-            next.gap[c] = gap[o];
-            next.shear[c] = shear[o];
-            next.bridge[c] = bridge[o];
-            next.bridge_volume[c] = bridge_volume[o];
-            next.rupture_gap[c] = rupture_gap[o];
-            next.f_cap_contact[c] = f_cap_contact[o];
-            next.bridge_slot[c] = bridge_slot[o];
-            next.f_cap[c] = f_cap[o];
-        }
+        const bool kept = o < n_old && ((std::uint64_t(i[o]) << 32) | j[o]) == key;
+        merge_from_[c] = kept ? static_cast<std::uint32_t>(o) : no_pair;
     }
-    next.generation = generation + 1;
-    *this = std::move(next);
+    remap(normal, scratch_vec3_, merge_from_, Vec3::Zero().eval());
+    remap(shear, scratch_vec3_, merge_from_, Vec3::Zero().eval());
+    remap(gap, scratch_real_, merge_from_, 0.0);
+    remap(bridge_volume, scratch_real_, merge_from_, 0.0);
+    remap(rupture_gap, scratch_real_, merge_from_, 0.0);
+    remap(f_cap_contact, scratch_real_, merge_from_, 0.0);
+    remap(f_cap, scratch_real_, merge_from_, 0.0);
+    remap(bridge, scratch_byte_, merge_from_, std::uint8_t{0});
+    remap(bridge_slot, scratch_index_, merge_from_, std::uint32_t{0});
+    load.assign(new_i.size(), PairLoad{}); // outputs of the next step
+    i = new_i;
+    j = new_j;
+    ++generation;
     build_csr(n_spheres);
 }
 
