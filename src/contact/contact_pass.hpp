@@ -3,14 +3,13 @@
 /// pair geometry, rotates the shear spring with the contact plane (objectivity), evaluates
 /// the inlined law, writes each pair's own slot: race-free and deterministic under OpenMP.
 ///
-/// Speed: pairs go by blocks of 64. A copy loop gathers what the kernel needs into
-/// block-local arrays, one per component (structure of arrays); the kernel loop, branch-free,
-/// then runs on several pairs at once (SIMD: 8 with AVX-512); a last loop writes the results
-/// back (the kernel reading the pair arrays in place, 3 or 8 doubles apart, was slower). Every
-/// pair goes through the whole kernel and the result is masked to zero where the spheres do
-/// not touch: touching and non-touching pairs interleave at random in a packing, and a branch
-/// on the gap mispredicts about every other pair. Measurements and dead ends:
-/// docs/decisions/simd-contact-pass.md.
+/// Speed: pairs go by blocks of 64. The geometry (normal, gap) of every pair of the block is
+/// computed first; the touching pairs are then listed without a branch (touching and separated
+/// pairs interleave at random, and a branch on the gap mispredicts about every other pair),
+/// their inputs copied into block-local arrays, one per component, and the branch-free kernel
+/// runs on several of them at once (SIMD: 8 with AVX-512); a last loop writes the results back
+/// (reading the pair and sphere arrays in place in the kernel, strided or by vector gathers,
+/// was slower). Measurements and dead ends: docs/decisions/simd-contact-pass.md.
 #include "contact/contact_force_pass.hpp"
 #include "core/plain_vec3.hpp"
 #include "core/thread_balance.hpp"

@@ -2,11 +2,6 @@
 
 namespace pendular {
 
-void gather_pair_forces(ParticleStore& p, const ContactTable& t) {
-    ThreadBalance equal;
-    gather_pair_forces(p, t, equal);
-}
-
 void gather_pair_forces(ParticleStore& p, const ContactTable& t, ThreadBalance& balance) {
     balanced_for(balance, p.size(), [&](std::size_t first, std::size_t last) {
         for (std::size_t s = first; s < last; ++s) {

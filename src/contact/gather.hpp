@@ -10,7 +10,5 @@ namespace pendular {
 /// Sets p.f and p.torque to the sum of the contact and capillary forces of every pair;
 /// `balance` sizes the threads' sphere ranges (it does not change the result).
 void gather_pair_forces(ParticleStore& p, const ContactTable& t, ThreadBalance& balance);
-/// The same with equal ranges.
-void gather_pair_forces(ParticleStore& p, const ContactTable& t);
 
 } // namespace pendular

@@ -16,11 +16,6 @@ inline double damped(double force, double v_mid, double damping) {
 }
 } // namespace
 
-void leapfrog_step(ParticleStore& p, double dt, double damping) {
-    ThreadBalance equal;
-    leapfrog_step(p, dt, damping, equal);
-}
-
 namespace {
 constexpr std::size_t block = 64;
 

@@ -12,8 +12,6 @@ namespace pendular {
 /// when the force does work. Spheres carry no orientation: no rolling resistance is modelled.
 /// `balance` sizes the threads' ranges of spheres (it does not change the result).
 void leapfrog_step(ParticleStore& p, double dt, double damping, ThreadBalance& balance);
-/// The same with equal ranges.
-void leapfrog_step(ParticleStore& p, double dt, double damping);
 
 /// Critical time step (s) of the stiffest mass-spring pair: min over spheres of
 /// sqrt(m_i / (2 E r_i)), the sphere against a wall (Kn = 2 E R, the stiffest contact a

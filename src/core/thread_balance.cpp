@@ -44,25 +44,28 @@ void ThreadBalance::update(int nt) {
     // Target shares in proportion to the speeds, those below the floor raised to it and the
     // rest shared among the others in proportion to their speeds (repeat while some fall below).
     const double floor = min_relative_share / nt;
-    std::vector<bool> clamped(m, false);
-    std::vector<double> target(m);
+    clamped_.assign(m, 0);
+    target_.resize(m);
     for (std::size_t pass = 0; pass < m; ++pass) {
         double free_speed = 0.0, free_share = 1.0;
         for (std::size_t t = 0; t < m; ++t) {
-            if (clamped[t])
+            if (clamped_[t])
                 free_share -= floor;
             else
                 free_speed += speed_[t];
         }
         bool changed = false;
         for (std::size_t t = 0; t < m; ++t) {
-            target[t] = clamped[t] ? floor : free_share * speed_[t] / free_speed;
-            if (!clamped[t] && target[t] < floor) clamped[t] = changed = true;
+            target_[t] = clamped_[t] ? floor : free_share * speed_[t] / free_speed;
+            if (!clamped_[t] && target_[t] < floor) {
+                clamped_[t] = 1;
+                changed = true;
+            }
         }
         if (!changed) break;
     }
     // Targets and shares each sum to 1, and so do their blends.
-    for (std::size_t t = 0; t < m; ++t) share_[t] += follow * (target[t] - share_[t]);
+    for (std::size_t t = 0; t < m; ++t) share_[t] += follow * (target_[t] - share_[t]);
 }
 
 } // namespace pendular

@@ -13,6 +13,7 @@
 #include <omp.h>
 
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 namespace pendular {
@@ -31,8 +32,10 @@ public:
     double share(int t, int nt) const;
 
 private:
-    std::vector<double> share_; ///< fraction of the items per thread; sums to 1
-    std::vector<double> speed_; ///< items per second in the last call; 0 = not measured
+    std::vector<double> share_;         ///< fraction of the items per thread; sums to 1
+    std::vector<double> speed_;         ///< items per second in the last call; 0 = not measured
+    std::vector<double> target_;        ///< scratch of update (no allocation per call)
+    std::vector<std::uint8_t> clamped_; ///< scratch of update
 };
 
 /// Runs body(begin, end) on every thread's range of [0, n), timing each thread to rebalance

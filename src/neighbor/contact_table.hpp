@@ -69,18 +69,19 @@ struct ContactTable {
     /// present in both lists (merge on (i, j)); pairs that left the list lose their history.
     void merge_pairs(const std::vector<std::uint32_t>& new_i,
                      const std::vector<std::uint32_t>& new_j, std::size_t n_spheres);
+    /// Approximate memory per pair (bytes).
+    static constexpr std::size_t bytes_per_pair() {
+        return 3 * sizeof(std::uint32_t) + 2 * sizeof(Vec3) + sizeof(PairLoad) +
+               5 * sizeof(double) + 1 + 2 * 4;
+    }
+
+private:
     /// Scratch of merge_pairs (kept between rebuilds: no allocation once the sizes settle).
     std::vector<std::uint32_t> merge_from_;
     std::vector<Vec3> scratch_vec3_;
     std::vector<double> scratch_real_;
     std::vector<std::uint8_t> scratch_byte_;
     std::vector<std::uint32_t> scratch_index_;
-
-    /// Approximate memory per pair (bytes).
-    static constexpr std::size_t bytes_per_pair() {
-        return 3 * sizeof(std::uint32_t) + 2 * sizeof(Vec3) + sizeof(PairLoad) +
-               5 * sizeof(double) + 1 + 2 * 4;
-    }
 };
 
 } // namespace pendular
