@@ -20,6 +20,7 @@ endfunction()
 # ---- core / io ----
 pendular_test(test_parameters unit LIBS pendular_io SOURCES unit/test_parameters.cpp)
 pendular_test(test_thread_balance unit LIBS pendular_core SOURCES unit/test_thread_balance.cpp)
+pendular_test(test_strain_rate_control unit LIBS pendular_drivers SOURCES unit/test_strain_rate_control.cpp)
 
 # ---- dem ----
 pendular_test(test_contact_law unit LIBS pendular_drivers SOURCES unit/test_contact_law.cpp)
@@ -32,6 +33,7 @@ pendular_test(test_dem_collision validation LIBS pendular_drivers
 pendular_test(test_fabric unit LIBS pendular_analysis SOURCES unit/test_fabric.cpp)
 pendular_test(test_capillary_dem validation LIBS pendular_analysis
               SOURCES validation/test_capillary_dem.cpp)
+pendular_test(test_quasi_static validation LIBS pendular_drivers SOURCES validation/test_quasi_static.cpp)
 pendular_test(test_density_scaling validation LIBS pendular_analysis
               SOURCES validation/test_density_scaling.cpp)
 pendular_test(test_dem_preparation validation LIBS pendular_analysis

@@ -3,6 +3,7 @@ add_library(pendular_drivers STATIC
   equilibrium.cpp
   sample_generator.cpp
   stages.cpp
+  strain_rate_control.cpp
   protocol.cpp
   packing_file.cpp
   experiment.cpp

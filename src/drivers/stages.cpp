@@ -1,5 +1,7 @@
 #include "drivers/stages.hpp"
 
+#include "drivers/strain_rate_control.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
@@ -133,13 +135,7 @@ void TriaxialCompression::advance(Simulation& sim) {
 
 bool TriaxialCompression::check(Simulation& sim, const StageCheck& c) {
     if (fixed_rate_ <= 0.0) {
-        // Multiplicative control on the unbalanced force, bounded below so that a transient
-        // spike cannot stall the test (1e-3 of the ceiling is I = 1e-6).
-        if (c.unbalanced > 0.7 * tol_)
-            rate_ *= c.unbalanced > tol_ ? 0.25 : 0.7;
-        else if (c.unbalanced < 0.4 * tol_)
-            rate_ *= 1.1;
-        rate_ = std::clamp(rate_, 1e-3 * rate_cap_, rate_cap_);
+        rate_ = AdaptiveStrainRate::next(rate_, c.unbalanced, tol_, rate_cap_);
         rate_min_used_ = std::min(rate_min_used_, rate_);
         rate_max_used_ = std::max(rate_max_used_, rate_);
     }

@@ -129,7 +129,7 @@ void RunRecorder::save(ArchiveWriter& a) const {
     a.put<std::uint8_t>(alpha15_.has_value());
     a.put(alpha15_.value_or(0.0));
     a.put<std::uint64_t>(next_fabric_);
-    a.put<std::int64_t>(deferred_);
+    a.put<std::int64_t>(0); // format 2's count of deferred rows: rows are never deferred
 }
 
 void RunRecorder::load(ArchiveReader& a) {
@@ -147,7 +147,7 @@ void RunRecorder::load(ArchiveReader& a) {
     alpha7_ = has7 ? std::optional<double>(a7) : std::nullopt;
     alpha15_ = has15 ? std::optional<double>(a15) : std::nullopt;
     next_fabric_ = a.get<std::uint64_t>();
-    deferred_ = a.get<std::int64_t>();
+    a.get<std::int64_t>(); // format 2's count of deferred rows (always 0)
     const std::string path = (outdir_ / "series.csv").string();
     truncate_series(path, rows);
     series_.emplace(path, true, rows);
@@ -180,7 +180,6 @@ nlohmann::json RunRecorder::finish(const Simulation& sim, const RunStats& stats,
     j["unbalanced_max_shear"] = std::max(unbalanced_max_, stats.max_unbalanced_shear);
     j["unbalanced_max_recorded_shear"] = unbalanced_max_;
     j["additivity_error_max"] = additivity_max_;
-    j["records_deferred_out_of_transients"] = deferred_;
     j["q_peak"] = q_peak_;
     j["eps_axial_at_q_peak"] = eps_at_peak_;
     j["fused_meniscus_fraction_initial"] = fused_initial_;

@@ -53,7 +53,6 @@ private:
     std::optional<double> alpha7_, alpha15_;
     double contact_angle_;
     double unbalanced_tolerance_;
-    long deferred_ = 0;           ///< loading rows postponed out of a transient
     std::size_t next_fabric_ = 0; ///< index into the sorted fabric strains
     std::vector<double> fabric_strains_;
     double fused_initial_ = 0.0;
