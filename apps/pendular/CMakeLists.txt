@@ -17,3 +17,6 @@ target_compile_definitions(pendular PRIVATE PENDULAR_VERSION="${PROJECT_VERSION}
                                             PENDULAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 pendular_warnings(pendular)
 install(TARGETS pendular RUNTIME DESTINATION bin)
+# The figure scripts the CLI runs (`pendular figures`, `pendular run` without --no-figures).
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/python/pendular_figures DESTINATION share/pendular/python
+        PATTERN __pycache__ EXCLUDE)

@@ -10,7 +10,8 @@ function(step)
 endfunction()
 step(${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${WORK_DIR}/prefix)
 foreach(f bin/pendular include/pendular/io/dem_runner.hpp lib/libpendular_core.a
-          lib/cmake/pendular/pendularConfig.cmake)
+          lib/cmake/pendular/pendularConfig.cmake
+          share/pendular/python/pendular_figures/run_figures.py)
   if(NOT EXISTS ${WORK_DIR}/prefix/${f})
     message(FATAL_ERROR "not installed: ${f}")
   endif()
