@@ -42,7 +42,7 @@ TEST(AdaptiveStrainRate, ClosedLoopSettlesAndRecoversFromASoftening) {
     // Toy packing: unbalanced = gain * rate. From a slow start the control must settle inside
     // its band; when the packing suddenly softens (the unbalanced force per unit rate doubles,
     // as in a slip event) it must bring it back into the band within two checks, not leave it
-    // near the tolerance (the former band [0.4, 0.7] held it at 0.62 of the tolerance).
+    // near the tolerance (the former band [0.4, 0.7] held it at 0.59 of the tolerance).
     double gain = tol / 3.0; // the tolerance is reached at 3 1/s
     double rate = 0.05 * ceiling, u = 0.0;
     for (int k = 0; k < 200; ++k) {
