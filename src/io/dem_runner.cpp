@@ -69,8 +69,7 @@ void DemRunner::setup(bool resume) {
     control_.stop = options_.stop;
     checkpoint_every_ =
         output_.checkpoint_every > 0 ? output_.checkpoint_every : automatic_checkpoint_every;
-    recorder_.emplace(outdir_, output_, config_.final_axial_strain, config_.contact_angle,
-                      config_.unbalanced_tolerance, resume);
+    recorder_.emplace(outdir_, output_, config_.final_axial_strain, config_.contact_angle, resume);
     if (output_.vtk_every > 0) vtk_.emplace(outdir_);
     control_.on_record = [this](const Simulation& s, const Stage& stage, bool end) {
         recorder_->on_record(s, stage, end);

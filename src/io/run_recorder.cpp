@@ -13,11 +13,9 @@
 namespace pendular::io {
 
 RunRecorder::RunRecorder(const std::filesystem::path& outdir, const OutputConfig& output,
-                         double final_axial_strain, double contact_angle_deg,
-                         double unbalanced_tolerance, bool resume)
+                         double final_axial_strain, double contact_angle_deg, bool resume)
     : outdir_(outdir), output_(output), final_strain_(final_axial_strain),
-      contact_angle_(contact_angle_deg), unbalanced_tolerance_(unbalanced_tolerance),
-      fabric_strains_(output.fabric_strains) {
+      contact_angle_(contact_angle_deg), fabric_strains_(output.fabric_strains) {
     if (!resume) series_.emplace((outdir / "series.csv").string());
     std::sort(fabric_strains_.begin(), fabric_strains_.end());
     if (!fabric_strains_.empty()) std::filesystem::create_directories(outdir / "fabric");

@@ -18,12 +18,9 @@ namespace pendular::io {
 class RunRecorder {
 public:
     /// @param contact_angle_deg used to estimate filling angles for the fusion measure
-    /// @param unbalanced_tolerance loading rows are written only in quasi-static states
-    /// (unbalanced force below it); a row due in a transient waits for the next check
     /// @param resume the series is opened by load() (truncated to the checkpoint, appended)
     RunRecorder(const std::filesystem::path& outdir, const OutputConfig& output,
-                double final_axial_strain, double contact_angle_deg,
-                double unbalanced_tolerance = 1.0, bool resume = false);
+                double final_axial_strain, double contact_angle_deg, bool resume = false);
     /// The RunControl::on_record callback (call it every check interval or more often).
     void on_record(const Simulation& sim, const Stage& stage, bool stage_end);
     /// Extra per-record hook (fabric snapshots, VTK): called with every written record.
@@ -52,7 +49,6 @@ private:
     double additivity_max_ = 0.0, unbalanced_max_ = 0.0;
     std::optional<double> alpha7_, alpha15_;
     double contact_angle_;
-    double unbalanced_tolerance_;
     std::size_t next_fabric_ = 0; ///< index into the sorted fabric strains
     std::vector<double> fabric_strains_;
     double fused_initial_ = 0.0;
