@@ -5,6 +5,7 @@
 #include "neighbor/cell_grid.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <fmt/format.h>
 #include <numeric>
@@ -73,10 +74,19 @@ std::vector<double> draw_diameters(const Grading& g, std::size_t n, std::uint64_
 void sort_spatially(ParticleStore& p, double cell) {
     CellGrid grid;
     grid.build(p.x, cell);
+    // Row by row of cells, the shortest axis fastest and the longest slowest: the spheres a
+    // sphere's pairs reach then lie within one layer across the box's smallest section, so
+    // that the window of sphere data a step sweeps through is as small as it can be (ties
+    // keep x fastest, then y).
+    const auto dims = grid.dims();
+    std::array<int, 3> axis{0, 1, 2};
+    std::stable_sort(axis.begin(), axis.end(), [&](int a, int b) { return dims[a] < dims[b]; });
     std::vector<std::uint64_t> key(p.size());
     for (std::size_t i = 0; i < p.size(); ++i) {
         const auto c = grid.cell_of(p.x[i]);
-        key[i] = (std::uint64_t(c[2]) * grid.dims()[1] + c[1]) * grid.dims()[0] + c[0];
+        key[i] = (std::uint64_t(c[axis[2]]) * std::uint64_t(dims[axis[1]]) + c[axis[1]]) *
+                     std::uint64_t(dims[axis[0]]) +
+                 c[axis[0]];
     }
     std::vector<std::size_t> order(p.size());
     std::iota(order.begin(), order.end(), 0);

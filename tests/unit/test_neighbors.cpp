@@ -1,6 +1,7 @@
 // Neighbour search: cell grid equals brute force; the Verlet list keeps every interacting
 // pair; the contact table's history survives rebuilds.
 #include "core/rng.hpp"
+#include "drivers/sample_generator.hpp"
 #include "neighbor/brute_force.hpp"
 #include "neighbor/cell_grid.hpp"
 #include "support/dem_fixtures.hpp"
@@ -76,4 +77,36 @@ TEST(ContactTable, MergeKeepsHistoryOfSurvivingPairs) {
     EXPECT_EQ(ContactTable::csr_pair(t.csr_contact[t.csr_offset[2]]), 0u);
     EXPECT_TRUE(ContactTable::csr_is_j(t.csr_contact[t.csr_offset[2]]));
     EXPECT_EQ(ContactTable::csr_pair(t.csr_contact[t.csr_offset[2] + 1]), 1u);
+}
+
+// The spatial sort orders the cells with the box's longest axis slowest, so that a sphere's
+// pairs reach only one layer across the box's smallest section: in a 6 x 2 x 1 box the
+// largest index distance of a pair stays within a few such layers (about 2/18 of the
+// spheres), where x fastest would span a whole x-y plane (about a third of them).
+TEST(SortSpatially, LongestAxisSlowestKeepsPairsClose) {
+    Rng rng(11);
+    ParticleStore p;
+    const double r = 2e-5;
+    for (int k = 0; k < 6000; ++k)
+        p.add(Vec3(rng.uniform(0, 1.8e-3), rng.uniform(0, 0.6e-3), rng.uniform(0, 0.3e-3)), r);
+    double sum_before = 0.0;
+    for (const auto& x : p.x) sum_before += x.sum();
+    sort_spatially(p, 1e-4);
+    double sum_after = 0.0;
+    for (const auto& x : p.x) sum_after += x.sum();
+    EXPECT_NEAR(sum_after, sum_before, 1e-12 * std::abs(sum_before)) << "a permutation";
+    ASSERT_EQ(p.size(), 6000u);
+    CellGrid cells;
+    cells.build(p.x, 1e-4); // the sort's cells
+    for (std::size_t i = 1; i < p.size(); ++i)
+        ASSERT_LE(cells.cell_of(p.x[i - 1])[0], cells.cell_of(p.x[i])[0])
+            << "x (the longest axis) must be the slowest";
+    CellGrid grid;
+    grid.build(p.x, 2 * r + 1e-5);
+    std::vector<std::uint32_t> pi, pj;
+    grid.pairs_within(p.x, p.radius, 1e-5, pi, pj);
+    ASSERT_GT(pi.size(), 1000u);
+    std::uint32_t widest = 0;
+    for (std::size_t c = 0; c < pi.size(); ++c) widest = std::max(widest, pj[c] - pi[c]);
+    EXPECT_LT(widest, p.size() / 6);
 }
