@@ -4,9 +4,11 @@
 # 10 000 spheres, and peak memory per sphere.
 #   bash bench/run_dem_bench.sh [WORKDIR]   (packings are prepared once and cached there)
 # The 100 000-sphere packing is the 10 000-sphere one tiled 5 x 2 x 1 and recompacted (servo
-# walls at 15 kPa until equilibrium, about 2 minutes on 2 threads; a radius-growth preparation
-# of 100 000 spheres takes over an hour). LARGE=1 adds 400 000 spheres (the 100 000 tiled
-# 1 x 2 x 2, recompacted: about 10 minutes).
+# walls at 15 kPa and 0.2 deg friction until equilibrium, as dense as the radius growth makes
+# it: about 15 minutes on 2 threads, once; a radius-growth preparation of 100 000 spheres
+# takes well over an hour). LARGE=1 adds 400 000 spheres (the 100 000 tiled 1 x 2 x 2,
+# recompacted at 30 deg, which locks the seams sooner but keeps fewer contacts: about 10
+# minutes).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 work=${1:-build/bench-data}
@@ -20,17 +22,18 @@ for n in 1000 10000; do
       --set output.packing_file="$work/packing_$n.txt" -o "$work/prepare_$n"
   fi
 done
-recompact() { # source tiles spheres
+recompact() { # source tiles spheres friction_deg
   if [[ ! -f "$work/packing_$3.txt" ]]; then
     /usr/bin/python3 bench/tile_packing.py "$work/packing_$1.txt" "$work/tiled_$3.txt" $2
     /usr/bin/time -f "recompact $3 spheres: %e s wall" $pendular run --quiet --no-figures \
       --threads 2 --set sample.packing_file="$work/tiled_$3.txt" --set capillary.mode=dry \
+      --set contact.friction_angle=$4 \
       --set protocol.final_axial_strain=1e-4 --set output.packing_file="$work/packing_$3.txt" \
       -o "$work/prepare_$3"
   fi
 }
-recompact 10000 "5 2 1" 100000
-if [[ "${LARGE:-0}" = 1 ]]; then recompact 100000 "1 2 2" 400000; fi
+recompact 10000 "5 2 1" 100000 0.2
+if [[ "${LARGE:-0}" = 1 ]]; then recompact 100000 "1 2 2" 400000 30; fi
 bench() { # packing tile threads wet
   PENDULAR_BENCH_PACKING="$work/packing_$1.txt" PENDULAR_BENCH_TILE=$2 OMP_NUM_THREADS=$3 \
   PENDULAR_BENCH_WET=$4 /usr/bin/time -f "%M" -o "$work/rss" ./build/bench/bench_dem_step \

@@ -1,0 +1,64 @@
+"""bench/tile_packing.py: a prepared packing tiled 2 x 1 x 1 has twice the spheres, the box
+doubled along x and the copy shifted by exactly one box length; `pendular run` loads it and
+recompacts it (servo walls hold the stress until equilibrium, at low friction) into a packing
+it writes."""
+import json
+import subprocess
+from pathlib import Path
+
+from conftest import cli
+
+TILER = Path(__file__).resolve().parents[2] / "bench" / "tile_packing.py"
+PREPARE = ["--quiet", "--no-figures", "--threads", "1", "--set", "sample.spheres=150",
+           "--set", 'capillary.mode="dry"', "--set", "protocol.final_axial_strain=1e-4"]
+
+
+def read(path):
+    box, spheres = None, []
+    for line in open(path):
+        words = line.split()
+        if words and words[0] == "#":
+            if len(words) == 8 and words[1] == "box":
+                box = [float(w) for w in words[2:]]
+        elif words:
+            spheres.append([float(w) for w in words])
+    return box, spheres
+
+
+def test_tiled_packing_is_shifted_copies_and_recompacts(tmp_path):
+    packing = tmp_path / "p150.txt"
+    r = cli("run", *PREPARE, "--set", 'output.packing_file="%s"' % packing, "-o", tmp_path / "a")
+    assert r.returncode == 0, r.stderr
+    tiled = tmp_path / "p300.txt"
+    subprocess.run(["/usr/bin/python3", str(TILER), str(packing), str(tiled), "2", "1", "1"],
+                   check=True, capture_output=True)
+    box, spheres = read(packing)
+    tbox, tspheres = read(tiled)
+    assert len(tspheres) == 2 * len(spheres) == 300
+    length = box[3] - box[0]
+    assert tbox[3] - tbox[0] == (box[3] - box[0]) + length
+    assert tbox[1:3] + tbox[4:] == box[1:3] + box[4:]
+    for a, b in zip(spheres, tspheres[len(spheres):]):
+        assert abs(b[0] - (a[0] + length)) <= 1e-15 * abs(a[0] + length)
+        assert b[1:] == a[1:]
+    out = tmp_path / "b"
+    again = tmp_path / "p300_recompacted.txt"
+    r = cli("run", *PREPARE[:4], "--set", 'sample.packing_file="%s"' % tiled, *PREPARE[6:],
+            "--set", "contact.friction_angle=0.2", "--set", 'output.packing_file="%s"' % again,
+            "-o", out)
+    assert r.returncode == 0, r.stderr
+    source = json.loads((tmp_path / "a" / "summary.json").read_text())
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["spheres"] == 300
+    assert len(read(again)[1]) == 300
+    # Recompacted at 15 kPa and low friction: at least as dense and as connected as the source
+    # (a tiling that relaxed or blew apart would have lost its contacts; at 30 deg the seams
+    # keep fewer of them).
+    assert summary["porosity_initial"] < source["porosity_initial"] + 0.005
+    assert summary["coordination_initial"] > 0.9 * source["coordination_initial"]
+
+
+def test_tiler_rejects_bad_counts(tmp_path):
+    r = subprocess.run(["/usr/bin/python3", str(TILER), "in", str(tmp_path / "o"), "0", "1", "1"],
+                       capture_output=True, text=True)
+    assert r.returncode != 0 and "tile counts" in r.stderr
