@@ -72,6 +72,26 @@ Simulation load_sample() {
     return sim;
 }
 
+template <class T> double bytes(const std::vector<T>& v) {
+    return double(v.capacity() * sizeof(T));
+}
+
+// Memory held by the per-sphere and the per-pair arrays (capacities, so reserve slack
+// counts), per sphere and per pair.
+void memory_counters(const Simulation& sim, benchmark::State& state) {
+    const auto& p = sim.particles;
+    const double sphere = bytes(p.x) + bytes(p.v) + bytes(p.w) + bytes(p.f) + bytes(p.torque) +
+                          bytes(p.radius) + bytes(p.mass) + bytes(p.inv_mass) +
+                          bytes(p.inv_inertia) + bytes(sim.pairs.csr_offset);
+    const auto& t = sim.pairs;
+    const double pair = bytes(t.i) + bytes(t.j) + bytes(t.normal) + bytes(t.gap) + bytes(t.shear) +
+                        bytes(t.bridge) + bytes(t.bridge_volume) + bytes(t.rupture_gap) +
+                        bytes(t.f_cap_contact) + bytes(t.bridge_slot) + bytes(t.f_cap) +
+                        bytes(t.load) + bytes(t.csr_contact);
+    state.counters["bytes_per_sphere"] = sphere / double(p.size());
+    state.counters["bytes_per_pair"] = pair / double(t.size());
+}
+
 void BM_DemStep(benchmark::State& state) {
     Simulation sim = load_sample();
     for (int s = 0; s < 200; ++s) sim.advance(); // warm up, settle the tiling seams
@@ -88,6 +108,7 @@ void BM_DemStep(benchmark::State& state) {
     for (auto b : sim.pairs.bridge) bridges += b;
     state.counters["bridges"] = double(bridges);
     state.counters["rebuilds"] = double(sim.neighbors.rebuilds() - rebuilds0);
+    memory_counters(sim, state);
 }
 BENCHMARK(BM_DemStep)->Unit(benchmark::kMillisecond)->MinTime(3.0);
 

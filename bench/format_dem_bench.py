@@ -9,6 +9,8 @@ b = results[0]
 print(f"{b['spheres']:>7.0f} spheres  threads {threads}  wet {wet}  {b['real_time']:8.3f} ms/step "
       f"(cpu {b['cpu_time']:.3f})  {b['items_per_second'] / 1e6:6.2f} M particle-steps/s  "
       f"({b['contacts']:.0f} contacts, {b['pairs']:.0f} pairs)  peak RSS {rss_mib:.0f} MiB")
+print(f"{'':>7} arrays: {b['bytes_per_sphere']:.0f} bytes per sphere, {b['bytes_per_pair']:.0f} per pair "
+      f"({b['bytes_per_pair'] * b['pairs'] / b['contacts']:.0f} per contact)")
 for r in results[1:]:
     if r["name"].startswith("BM_DemStepWithRebuild"):
         print(f"{'':>7} a step with a neighbour rebuild: {r['real_time']:.3f} ms "
