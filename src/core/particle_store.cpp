@@ -2,6 +2,11 @@
 
 namespace pendular {
 
+void ParticleStore::reserve(std::size_t n) {
+    for (auto* a : {&x, &v, &w, &f, &torque}) a->reserve(n);
+    for (auto* a : {&radius, &mass, &inv_mass, &inv_inertia}) a->reserve(n);
+}
+
 void ParticleStore::add(const Vec3& position, double r) {
     x.push_back(position);
     v.push_back(Vec3::Zero());

@@ -23,6 +23,8 @@ struct ParticleStore {
 
     /// Number of spheres.
     std::size_t size() const { return x.size(); }
+    /// Reserves room for n spheres in every array (no growth slack once they are added).
+    void reserve(std::size_t n);
     /// Appends a sphere at rest; mass and inertia follow from the radius and `density`.
     void add(const Vec3& position, double r);
     /// Recomputes mass and inertia from the radii (after radius growth); `scale[i]` (optional,

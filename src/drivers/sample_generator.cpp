@@ -93,6 +93,7 @@ void sort_spatially(ParticleStore& p, double cell) {
     std::stable_sort(order.begin(), order.end(), [&](auto a, auto b) { return key[a] < key[b]; });
     ParticleStore q;
     q.density = p.density;
+    q.reserve(p.size());
     for (auto i : order) {
         q.add(p.x[i], p.radius[i]);
         q.v.back() = p.v[i];
