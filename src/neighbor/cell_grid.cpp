@@ -50,7 +50,7 @@ void CellGrid::build(const std::vector<Vec3>& x, double cell_size) {
 
 void CellGrid::pairs_within(const std::vector<Vec3>& x, const std::vector<double>& radius,
                             double extra, std::vector<std::uint32_t>& out_i,
-                            std::vector<std::uint32_t>& out_j) const {
+                            std::vector<std::uint32_t>& out_j) {
     out_i.clear();
     out_j.clear();
     const std::size_t n = x.size();
@@ -60,19 +60,25 @@ void CellGrid::pairs_within(const std::vector<Vec3>& x, const std::vector<double
     const std::uint32_t* __restrict items = cell_items_.data();
     // Each thread lists the pairs of a contiguous range of spheres; the ranges are joined in
     // order, so the list is the same for any thread count.
-    std::vector<std::vector<std::uint32_t>> part_i, part_j;
+    std::size_t team = 1;
 #pragma omp parallel
     {
         const std::size_t t = std::size_t(omp_get_thread_num());
         const std::size_t nt = std::size_t(omp_get_num_threads());
 #pragma omp single
         {
-            part_i.resize(nt);
-            part_j.resize(nt);
+            team = nt;
+            if (part_i_.size() < nt) {
+                part_i_.resize(nt);
+                part_j_.resize(nt);
+                found_.resize(nt);
+            }
         }
-        std::vector<std::uint32_t>& oi = part_i[t];
-        std::vector<std::uint32_t>& oj = part_j[t];
-        std::vector<std::uint32_t> found;
+        std::vector<std::uint32_t>& oi = part_i_[t];
+        std::vector<std::uint32_t>& oj = part_j_[t];
+        std::vector<std::uint32_t>& found = found_[t];
+        oi.clear();
+        oj.clear();
         for (std::size_t i = n * t / nt; i < n * (t + 1) / nt; ++i) {
             const auto c = cell_of(x[i]);
             const double xi = xs[3 * i], yi = xs[3 * i + 1], zi = xs[3 * i + 2];
@@ -109,9 +115,9 @@ void CellGrid::pairs_within(const std::vector<Vec3>& x, const std::vector<double
             }
         }
     }
-    for (std::size_t t = 0; t < part_i.size(); ++t) {
-        out_i.insert(out_i.end(), part_i[t].begin(), part_i[t].end());
-        out_j.insert(out_j.end(), part_j[t].begin(), part_j[t].end());
+    for (std::size_t t = 0; t < team; ++t) {
+        out_i.insert(out_i.end(), part_i_[t].begin(), part_i_[t].end());
+        out_j.insert(out_j.end(), part_j_[t].begin(), part_j_[t].end());
     }
 }
 

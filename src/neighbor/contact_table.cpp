@@ -35,12 +35,21 @@ void ContactTable::build_csr(std::size_t n_spheres) {
 namespace {
 constexpr std::uint32_t no_pair = 0xFFFFFFFFu;
 
+/// Makes room for n elements with a quarter to spare: the pair count drifts up and down from
+/// rebuild to rebuild, and an array that grew by one pair each time would be reallocated each
+/// time (past glibc's 32 MB mmap threshold, 400 000 spheres here, every reallocation is a
+/// fresh mapping whose pages fault in one by one: 0.4 s of a rebuild).
+template <class T> void reserve_with_slack(std::vector<T>& v, std::size_t n) {
+    if (v.capacity() < n) v.reserve(n + n / 4);
+}
+
 /// v[c] <- old v[from[c]] (or `zero` for a new pair), built in `scratch` and swapped in: the
 /// old storage becomes the scratch of the next array of the same type, so that rebuilds reuse
 /// memory instead of allocating (and page-faulting) a new table every time.
 template <class T>
 void remap(std::vector<T>& v, std::vector<T>& scratch, const std::vector<std::uint32_t>& from,
            const T& zero) {
+    reserve_with_slack(scratch, from.size());
     scratch.resize(from.size());
     for (std::size_t c = 0; c < from.size(); ++c)
         scratch[c] = from[c] != no_pair ? v[from[c]] : zero;
@@ -51,6 +60,7 @@ void remap(std::vector<T>& v, std::vector<T>& scratch, const std::vector<std::ui
 void ContactTable::merge_pairs(const std::vector<std::uint32_t>& new_i,
                                const std::vector<std::uint32_t>& new_j, std::size_t n_spheres) {
     // Both lists are sorted by (i, j): a two-pointer walk finds the surviving pairs.
+    reserve_with_slack(merge_from_, new_i.size());
     merge_from_.resize(new_i.size());
     std::size_t o = 0;
     const std::size_t n_old = size();
@@ -69,7 +79,10 @@ void ContactTable::merge_pairs(const std::vector<std::uint32_t>& new_i,
     remap(f_cap, scratch_real_, merge_from_, 0.0);
     remap(bridge, scratch_byte_, merge_from_, std::uint8_t{0});
     remap(bridge_slot, scratch_index_, merge_from_, std::uint32_t{0});
+    reserve_with_slack(load, new_i.size());
     load.assign(new_i.size(), PairLoad{}); // outputs of the next step
+    reserve_with_slack(i, new_i.size());
+    reserve_with_slack(j, new_j.size());
     i = new_i;
     j = new_j;
     ++generation;
