@@ -35,12 +35,12 @@ void ContactTable::build_csr(std::size_t n_spheres) {
 namespace {
 constexpr std::uint32_t no_pair = 0xFFFFFFFFu;
 
-/// Makes room for n elements with a quarter to spare: the pair count drifts up and down from
+/// Makes room for n elements with a sixteenth to spare: the pair count drifts up and down from
 /// rebuild to rebuild, and an array that grew by one pair each time would be reallocated each
 /// time (past glibc's 32 MB mmap threshold, 400 000 spheres here, every reallocation is a
 /// fresh mapping whose pages fault in one by one: 0.4 s of a rebuild).
 template <class T> void reserve_with_slack(std::vector<T>& v, std::size_t n) {
-    if (v.capacity() < n) v.reserve(n + n / 4);
+    if (v.capacity() < n) v.reserve(n + n / 16);
 }
 
 /// v[c] <- old v[from[c]] (or `zero` for a new pair), built in `scratch` and swapped in: the
