@@ -36,7 +36,7 @@ for round in $(seq "$rounds"); do
          ./build/bench/bench_dem_step --benchmark_filter='BM_DemStep/' --benchmark_format=json \
          --benchmark_min_time=3)
   dt=$(echo "$ours" | /usr/bin/python3 -c 'import json,sys; print(json.load(sys.stdin)["benchmarks"][0]["dt"])')
-  theirs=$(PACKING="$packing" STEPS=$steps DT=$dt yade -j "$threads" -n -x bench/yade_dem_step.py 2>/dev/null | grep '^{')
+  theirs=$(PYTHONPATH=bench PACKING="$packing" STEPS=$steps DT=$dt yade -j "$threads" -n -x bench/yade_dem_step.py 2>/dev/null | grep '^{')
   results+=("$(/usr/bin/python3 -c 'import json,sys; print(json.dumps({"ours": json.loads(sys.argv[1])["benchmarks"][0], "theirs": json.loads(sys.argv[2])}))' "$ours" "$theirs")")
 done
 /usr/bin/python3 - "${results[@]}" <<'PY'

@@ -10,6 +10,8 @@ whose first stage holds the compaction stress until equilibrium) before timing i
 """
 import sys
 
+from packing_text import read_packing
+
 
 def main(argv):
     if len(argv) != 6:
@@ -18,17 +20,7 @@ def main(argv):
     tiles = [int(w) for w in argv[3:6]]
     if min(tiles) < 1:
         sys.exit("tile counts must be >= 1")
-    box, spheres = None, []
-    with open(src) as f:
-        for line in f:
-            words = line.split()
-            if not words:
-                continue
-            if words[0] == "#":
-                if len(words) == 8 and words[1] == "box":
-                    box = [float(w) for w in words[2:]]
-                continue
-            spheres.append([float(w) for w in words[:4]])
+    box, spheres = read_packing(src)
     if box is None:
         sys.exit(f"{src}: no '# box' line")
     length = [box[a + 3] - box[a] for a in range(3)]

@@ -1,8 +1,8 @@
-# Run under YADE (yade -j THREADS -n -x bench/yade_dem_step.py): per-step cost of YADE on a
-# pendular packing with the same law and damping as bench_dem_step (linear normal spring
-# Kn = 2 E R1 R2/(R1+R2), Kt/Kn = 0.5, Coulomb 30 deg, Cundall damping 0.2, frictionless
-# fixed walls, no gravity). Environment: PACKING (pendular packing file), STEPS, DT (s).
-# Prints one JSON line.
+# Run under YADE (PYTHONPATH=bench yade -j THREADS -n -x bench/yade_dem_step.py): per-step
+# cost of YADE on a pendular packing with the same law and damping as bench_dem_step (linear
+# normal spring Kn = 2 E R1 R2/(R1+R2), Kt/Kn = 0.5, Coulomb 30 deg, Cundall damping 0.2,
+# frictionless fixed walls, no gravity). Environment: PACKING (pendular packing file), STEPS, DT (s).
+# Prints one JSON line. Needs PYTHONPATH=bench (bench/packing_text.py).
 import json
 import math
 import os
@@ -11,19 +11,12 @@ import time
 from yade import *  # noqa: F401,F403  (YADE's batch namespace)
 from yade import utils
 
+from packing_text import read_packing  # bench/, on PYTHONPATH
+
 path = os.environ["PACKING"]
 steps = int(os.environ.get("STEPS", "2000"))
 dt = float(os.environ["DT"])
-spheres, box = [], None
-for line in open(path):
-    words = line.split()
-    if not words:
-        continue
-    if words[0] == "#":
-        if len(words) == 8 and words[1] == "box":
-            box = [float(w) for w in words[2:]]
-        continue
-    spheres.append([float(w) for w in words[:4]])
+box, spheres = read_packing(path)
 O.materials.append(FrictMat(young=1.5e8, poisson=0.5, frictionAngle=math.radians(30),
                             density=2600, label="grains"))
 O.materials.append(FrictMat(young=1.5e8, poisson=0.5, frictionAngle=0, density=0,

@@ -4,25 +4,18 @@ recompacts it (servo walls hold the stress until equilibrium, at low friction) i
 it writes."""
 import json
 import subprocess
+import sys
 from pathlib import Path
 
 from conftest import cli
 
-TILER = Path(__file__).resolve().parents[2] / "bench" / "tile_packing.py"
+BENCH = Path(__file__).resolve().parents[2] / "bench"
+TILER = BENCH / "tile_packing.py"
+sys.path.insert(0, str(BENCH))
+from packing_text import read_packing as read  # noqa: E402
+
 PREPARE = ["--quiet", "--no-figures", "--threads", "1", "--set", "sample.spheres=150",
            "--set", 'capillary.mode="dry"', "--set", "protocol.final_axial_strain=1e-4"]
-
-
-def read(path):
-    box, spheres = None, []
-    for line in open(path):
-        words = line.split()
-        if words and words[0] == "#":
-            if len(words) == 8 and words[1] == "box":
-                box = [float(w) for w in words[2:]]
-        elif words:
-            spheres.append([float(w) for w in words])
-    return box, spheres
 
 
 def test_tiled_packing_is_shifted_copies_and_recompacts(tmp_path):
