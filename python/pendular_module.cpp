@@ -110,7 +110,11 @@ py::object json_to_py(const nlohmann::json& j) {
 /// Python handle of a run: the io::DemRunner plus the views' base object.
 struct PyRun {
     std::unique_ptr<io::DemRunner> run;
-    Simulation& sim() { return run->simulation(); }
+    /// The simulation, its pairs' loads stored (a dry step leaves them to be stored on demand).
+    Simulation& sim() {
+        run->simulation().refresh_loads();
+        return run->simulation();
+    }
 };
 
 /// Raised by Ctrl-C while the engine runs without the GIL (Python's own handler cannot run).

@@ -12,6 +12,13 @@ public:
     virtual void configure(const ContactParams& params) = 0;
     /// Parameters in use.
     virtual const ContactParams& params() const = 0;
+    /// compute(), then each sphere's pair forces and torques summed into p.f and p.torque in
+    /// the pass itself (the same sums as gather_pair_forces, to the bit), without storing the
+    /// pairs' loads: for a step where no later pass adds to them. Leaves t.loads_current false.
+    virtual void compute_summed(ParticleStore& p, ContactTable& t, double dt) = 0;
+    /// Stores every pair's load as compute() would have, from the pair table that
+    /// compute_summed() left (normal, gap, shear spring); sets t.loads_current.
+    virtual void refresh_loads(const ParticleStore& p, ContactTable& t) const = 0;
 };
 
 } // namespace pendular

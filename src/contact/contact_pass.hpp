@@ -10,6 +10,11 @@
 /// runs on several of them at once (SIMD: 8 with AVX-512); a last loop writes the results back
 /// (reading the pair and sphere arrays in place in the kernel, strided or by vector gathers,
 /// was slower). Measurements and dead ends: docs/decisions/simd-contact-pass.md.
+///
+/// Two ways to hand the forces to the spheres: compute() stores each pair's load for the later
+/// passes and the gather; compute_summed(), for a step with no later pass (dry), adds them to
+/// the spheres in the pass itself and stores no load (refresh_loads() stores them on demand).
+/// Storing the loads and reading them back was a fifth of a dry step on one thread.
 #include "contact/contact_force_pass.hpp"
 #include "core/plain_vec3.hpp"
 #include "core/thread_balance.hpp"
@@ -17,11 +22,15 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <omp.h>
+#include <vector>
 
 namespace pendular {
 
 /// Contact pass for any law with
-/// `PlainVec3 eval(r1, r2, overlap, n, du, PlainVec3& shear)` returning the force on j.
+/// `PlainVec3 eval(r1, r2, overlap, n, du, PlainVec3& shear)` returning the force on j, and
+/// `PlainVec3 force(r1, r2, overlap, n, shear)` giving the same force (bitwise) from the
+/// updated spring.
 template <class Law> class ContactPass final : public ContactForcePass {
 public:
     explicit ContactPass(const ContactParams& params) : params_(params), law_(params) {}
@@ -33,26 +42,89 @@ public:
     std::string name() const override { return "contact"; }
 
     void compute(const ParticleStore& p, ContactTable& t, double dt) override {
-        const std::size_t n_pairs = t.size();
-        const std::size_t n_blocks = (n_pairs + block - 1) / block;
-        balanced_for(balance_, n_blocks, [&](std::size_t first, std::size_t last) {
-            for (std::size_t b = first; b < last; ++b) {
-                const std::size_t begin = b * block;
-                const std::size_t count = std::min(block, n_pairs - begin);
-                Geometry g;
-                Lanes l;
-                gather_positions(p, t, begin, count, g);
-                geometry_kernel(count, g);
-                const std::size_t touching = gather_touching(p, t, begin, count, g, l);
-                kernel(law_, dt, touching, l);
-                scatter(g, l, begin, count, touching, t);
-            }
+        balanced_for(balance_, blocks(t), [&](std::size_t first, std::size_t last) {
+            for (std::size_t b = first; b < last; ++b) run_block(p, t, dt, b, nullptr);
         });
+        t.loads_current = true;
+    }
+
+    /// Sums in the pass: each thread adds the forces of its touching pairs straight into the
+    /// spheres whose pairs all lie in its own range of pairs, in pair order, as the gather
+    /// would. The few spheres whose pairs straddle two threads' ranges (about 4 % of 10 000 on
+    /// two threads) are summed after a barrier from the pair table, in the same order. One
+    /// thread or several: the same bits.
+    void compute_summed(ParticleStore& p, ContactTable& t, double dt) override {
+        const std::size_t n = p.size(), n_blocks = blocks(t);
+        const int max_threads = omp_get_max_threads();
+        balance_.prepare(max_threads);
+        owner_.resize(n);
+        shared_.resize(std::size_t(max_threads));
+        plan_splits(t.size(), n_blocks, max_threads);
+        int used = 1;
+#pragma omp parallel
+        {
+            const int th = omp_get_thread_num(), nt = omp_get_num_threads();
+            if (th == 0) used = nt;
+            if (nt != max_threads) { // a smaller team than planned (never, in practice)
+#pragma omp barrier
+#pragma omp single
+                plan_splits(t.size(), n_blocks, nt);
+            }
+            std::vector<std::uint32_t>& shared = shared_[std::size_t(th)];
+            shared.clear();
+            const std::size_t s_first = n * std::size_t(th) / std::size_t(nt);
+            const std::size_t s_last = n * std::size_t(th + 1) / std::size_t(nt);
+            for (std::size_t s = s_first; s < s_last; ++s) {
+                p.f[s].setZero();
+                p.torque[s].setZero();
+                owner_[s] = owner(t, s, nt);
+                if (owner_[s] == straddles) shared.push_back(std::uint32_t(s));
+            }
+#pragma omp barrier
+            const double start = omp_get_wtime();
+            const Sums sums{p.f.data(), p.torque.data(), owner_.data(), std::uint16_t(th)};
+            const std::size_t first = balance_.begin(n_blocks, th, nt);
+            const std::size_t last = balance_.begin(n_blocks, th + 1, nt);
+            for (std::size_t b = first; b < last; ++b) run_block(p, t, dt, b, &sums);
+            balance_.record(th, last - first, omp_get_wtime() - start);
+#pragma omp barrier
+            // The straddling spheres, shared out evenly (they gather near the first ranges).
+            for (int u = 0; u < nt; ++u) {
+                const auto& list = shared_[std::size_t(u)];
+                const std::size_t k0 = list.size() * std::size_t(th) / std::size_t(nt);
+                const std::size_t k1 = list.size() * std::size_t(th + 1) / std::size_t(nt);
+                for (std::size_t k = k0; k < k1; ++k) sum_from_table(p, t, list[k]);
+            }
+        }
+        balance_.update(used);
+        t.loads_current = false;
+    }
+
+    void refresh_loads(const ParticleStore& p, ContactTable& t) const override {
+        const std::size_t n_pairs = t.size();
+#pragma omp parallel for schedule(static)
+        for (std::size_t c = 0; c < n_pairs; ++c) {
+            PairLoad load;
+            if (t.gap[c] < 0.0) {
+                const double overlap = -t.gap[c];
+                const V n = plain(t.normal[c]);
+                const V f =
+                    law_.force(p.radius[t.i[c]], p.radius[t.j[c]], overlap, n, plain(t.shear[c]));
+                const V nf = cross(n, f);
+                load.force = Vec3(f.x, f.y, f.z);
+                load.n_cross_f = Vec3(nf.x, nf.y, nf.z);
+                load.half_overlap = 0.5 * overlap;
+            }
+            t.load[c] = load;
+        }
+        t.loads_current = true;
     }
 
 private:
     static constexpr std::size_t block = 64;
     using V = PlainVec3;
+    /// owner_ of a sphere whose pairs straddle two threads' ranges, and of one with no pair.
+    static constexpr std::uint16_t straddles = 0xFFFF, no_pairs = 0xFFFE;
 
     /// Geometry of every pair of a block, one array per component.
     struct Geometry {
@@ -75,6 +147,101 @@ private:
         double force[3][block]; ///< out: force on j
         double n_cross_f[3][block];
     };
+
+    /// Where run_block adds the forces of the spheres that thread `me` owns (compute_summed).
+    struct Sums {
+        Vec3* f;
+        Vec3* torque;
+        const std::uint16_t* owner;
+        std::uint16_t me;
+    };
+
+    static std::size_t blocks(const ContactTable& t) {
+        return (t.size() + block - 1) / block;
+    }
+    static V plain(const Vec3& a) {
+        return {a.x(), a.y(), a.z()};
+    }
+
+    /// splits_[u]: the first pair of thread u's range (u = nt: the number of pairs).
+    void plan_splits(std::size_t n_pairs, std::size_t n_blocks, int nt) {
+        splits_.resize(std::size_t(nt) + 1);
+        for (int u = 0; u <= nt; ++u)
+            splits_[std::size_t(u)] = std::min(n_pairs, balance_.begin(n_blocks, u, nt) * block);
+    }
+
+    /// The thread whose range of pairs holds every pair of sphere s, or `straddles`.
+    std::uint16_t owner(const ContactTable& t, std::size_t s, int nt) const {
+        const std::uint32_t lo = t.first_pair[s], hi = t.last_pair[s];
+        if (lo > hi) return no_pairs;
+        if (nt >= int(no_pairs)) return straddles;
+        const auto end = splits_.begin() + nt + 1;
+        const auto u = std::upper_bound(splits_.begin() + 1, end, std::size_t(lo));
+        return std::size_t(hi) < *u ? std::uint16_t(u - splits_.begin() - 1) : straddles;
+    }
+
+    /// One block of 64 pairs: geometry, law, pair table; then either the pairs' loads stored
+    /// (sums == nullptr) or the forces added to the spheres this thread owns.
+    void run_block(const ParticleStore& p, ContactTable& t, double dt, std::size_t b,
+                   const Sums* sums) const {
+        const std::size_t begin = b * block;
+        const std::size_t count = std::min(block, t.size() - begin);
+        Geometry g;
+        Lanes l;
+        gather_positions(p, t, begin, count, g);
+        geometry_kernel(count, g);
+        const std::size_t touching = gather_touching(p, t, begin, count, g, l);
+        kernel(law_, dt, touching, l);
+        scatter(g, l, begin, count, touching, t, sums == nullptr);
+        if (sums) add_to_spheres(g, l, begin, touching, t, *sums);
+    }
+
+    /// The touching pairs' forces on the spheres `sums.me` owns, in pair order (that of the
+    /// gather: each sphere's pairs ascending; a pair that does not touch adds nothing).
+    static void add_to_spheres(const Geometry& g, const Lanes& l, std::size_t begin,
+                               std::size_t touching, const ContactTable& t, const Sums& sums) {
+        for (std::size_t q = 0; q < touching; ++q) {
+            const std::size_t c = begin + g.pair_of[q], i = t.i[c], j = t.j[c];
+            const double half_overlap = 0.5 * l.overlap[q];
+            if (sums.owner[i] == sums.me) {
+                const double arm = l.ri[q] - half_overlap;
+                for (int a = 0; a < 3; ++a) {
+                    sums.f[i][a] -= l.force[a][q];
+                    sums.torque[i][a] -= arm * l.n_cross_f[a][q];
+                }
+            }
+            if (sums.owner[j] == sums.me) {
+                const double arm = l.rj[q] - half_overlap;
+                for (int a = 0; a < 3; ++a) {
+                    sums.f[j][a] += l.force[a][q];
+                    sums.torque[j][a] -= arm * l.n_cross_f[a][q];
+                }
+            }
+        }
+    }
+
+    /// Force and torque of sphere s from the pair table after the pass: the same terms in the
+    /// same order as add_to_spheres and the gather.
+    void sum_from_table(ParticleStore& p, const ContactTable& t, std::size_t s) const {
+        Vec3 f = Vec3::Zero(), tq = Vec3::Zero();
+        for (std::uint32_t k = t.csr_offset[s]; k < t.csr_offset[s + 1]; ++k) {
+            const std::uint32_t e = t.csr_contact[k], c = ContactTable::csr_pair(e);
+            if (!(t.gap[c] < 0.0)) continue;
+            const double overlap = -t.gap[c];
+            const V n = plain(t.normal[c]);
+            const V fc =
+                law_.force(p.radius[t.i[c]], p.radius[t.j[c]], overlap, n, plain(t.shear[c]));
+            const V nf = cross(n, fc);
+            const double arm = p.radius[s] - 0.5 * overlap;
+            if (ContactTable::csr_is_j(e))
+                f += Vec3(fc.x, fc.y, fc.z);
+            else
+                f -= Vec3(fc.x, fc.y, fc.z);
+            tq -= arm * Vec3(nf.x, nf.y, nf.z);
+        }
+        p.f[s] = f;
+        p.torque[s] = tq;
+    }
 
     static void gather_positions(const ParticleStore& p, const ContactTable& t, std::size_t begin,
                                  std::size_t count, Geometry& g) {
@@ -160,19 +327,22 @@ private:
     /// Writes every pair's geometry, and its spring and load: the kernel's for touching pairs,
     /// zero for the others (their shear history ends).
     static void scatter(const Geometry& g, const Lanes& l, std::size_t begin, std::size_t count,
-                        std::size_t touching, ContactTable& t) {
+                        std::size_t touching, ContactTable& t, bool store_loads) {
         for (std::size_t k = 0; k < count; ++k) {
             const std::size_t c = begin + k;
             for (int a = 0; a < 3; ++a) t.normal[c][a] = g.d[a][k];
             t.gap[c] = g.gap[k];
             t.shear[c].setZero();
-            t.load[c] = PairLoad{};
         }
         for (std::size_t q = 0; q < touching; ++q) {
             const std::size_t c = begin + g.pair_of[q];
-            PairLoad& load = t.load[c];
+            for (int a = 0; a < 3; ++a) t.shear[c][a] = l.shear[a][q];
+        }
+        if (!store_loads) return;
+        for (std::size_t k = 0; k < count; ++k) t.load[begin + k] = PairLoad{};
+        for (std::size_t q = 0; q < touching; ++q) {
+            PairLoad& load = t.load[begin + g.pair_of[q]];
             for (int a = 0; a < 3; ++a) {
-                t.shear[c][a] = l.shear[a][q];
                 load.force[a] = l.force[a][q];
                 load.n_cross_f[a] = l.n_cross_f[a][q];
             }
@@ -183,6 +353,10 @@ private:
     ContactParams params_;
     Law law_;
     ThreadBalance balance_; ///< per-thread ranges of blocks (results do not depend on them)
+    // compute_summed's scratch, kept between steps (no allocation per step).
+    std::vector<std::uint16_t> owner_;               ///< per sphere: owning thread or `straddles`
+    std::vector<std::vector<std::uint32_t>> shared_; ///< per thread: its straddling spheres
+    std::vector<std::size_t> splits_;                ///< first pair of each thread's range, then n
 };
 
 } // namespace pendular

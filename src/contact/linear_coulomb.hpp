@@ -40,6 +40,14 @@ struct LinearCoulomb {
         return fn * n + shear;
     }
 
+    /// The force on j that `eval` returned, from what the step left in the pair table (overlap,
+    /// normal, updated shear spring): the same operations, so the same bits. Lets the pass skip
+    /// storing each pair's load when nothing reads it in the step.
+    PlainVec3 force(double r1, double r2, double overlap, PlainVec3 n, PlainVec3 shear) const {
+        const double fn = kn(r1, r2) * overlap;
+        return fn * n + shear;
+    }
+
     /// The same with Eigen vectors (tests, single contacts).
     Vec3 eval(double r1, double r2, double overlap, const Vec3& n, const Vec3& dut,
               Vec3& shear) const {

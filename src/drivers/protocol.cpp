@@ -68,6 +68,7 @@ RunEnd Protocol::advance(Simulation& sim, const RunControl& control, ProtocolCur
             if (done_steps % control.check_every == 0) {
                 check_state(sim.particles, sim.step, sim.dt);
                 StageCheck c;
+                sim.refresh_loads();
                 c.unbalanced = unbalanced_force(sim);
                 if (loading)
                     stats.max_unbalanced_shear = std::max(stats.max_unbalanced_shear, c.unbalanced);

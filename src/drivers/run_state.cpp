@@ -41,6 +41,7 @@ void save_run_state(ArchiveWriter& a, const Simulation& sim_c, const Protocol& p
                     const ProtocolCursor& cursor) {
     // The for_* helpers take non-const references so that save and load share one list.
     auto& sim = const_cast<Simulation&>(sim_c);
+    sim.pairs.require_loads();
     auto put = [&](auto& v) { a.put_vector(v); };
     a.put<std::uint32_t>(tag_particles);
     for_particle_arrays(sim.particles, put);
@@ -95,6 +96,8 @@ void load_run_state(ArchiveReader& a, Simulation& sim, Protocol& protocol, Proto
     a.get(sim.walls);
     a.expect(tag_pairs, "pairs");
     for_pair_arrays(sim.pairs, get);
+    sim.pairs.index_pair_ranges();
+    sim.pairs.loads_current = true; // saved by save_run_state, which requires them current
     a.get(sim.pairs.generation);
     a.get_vector(sim.wall_contacts.sphere);
     a.get_vector(sim.wall_contacts.wall);

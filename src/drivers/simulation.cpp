@@ -18,13 +18,22 @@ void Simulation::refresh_neighbors() {
 
 void Simulation::compute_forces() {
     neighbors.update(particles, walls, pairs, wall_contacts);
-    contact->compute(particles, pairs, dt);
-    for (auto& pass : extra_passes) pass->compute(particles, pairs, dt);
-    gather_pair_forces(particles, pairs, gather_balance_);
+    if (extra_passes.empty() && sum_in_contact_pass) {
+        contact->compute_summed(particles, pairs, dt);
+    } else {
+        contact->compute(particles, pairs, dt);
+        for (auto& pass : extra_passes) pass->compute(particles, pairs, dt);
+        gather_pair_forces(particles, pairs, gather_balance_);
+    }
     apply_wall_contacts(particles, walls, wall_contacts, contact->params());
 }
 
+void Simulation::refresh_loads() {
+    if (!pairs.loads_current) contact->refresh_loads(particles, pairs);
+}
+
 void Simulation::update_diagnostics() {
+    refresh_loads();
     for (auto& pass : extra_passes) pass->update_diagnostics(particles, pairs);
 }
 

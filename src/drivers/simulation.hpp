@@ -36,6 +36,10 @@ public:
     double dt = 0.0;                ///< time step (s)
     double time = 0.0;              ///< simulated time (s)
     long step = 0;                  ///< steps done
+    /// Dry steps (no extra pass) sum the sphere forces inside the contact pass and leave the
+    /// pairs' loads unstored until update_diagnostics(); false: always store and gather them
+    /// (the same bits, slower; for tests).
+    bool sum_in_contact_pass = true;
 
     /// Recomputes the neighbour range from the passes and forces a rebuild (after a change of
     /// radii, laws or passes).
@@ -44,8 +48,11 @@ public:
     void advance();
     /// Forces of the current configuration without moving anything (for analyses at t = 0).
     void compute_forces();
-    /// Brings every analysis-only output of the passes up to date (call before measuring).
+    /// Brings every analysis-only output of the passes up to date (call before measuring):
+    /// the pairs' loads, bridge volumes.
     void update_diagnostics();
+    /// Stores the pairs' loads if the last step left them unstored (see sum_in_contact_pass).
+    void refresh_loads();
 
 private:
     void move_walls();

@@ -145,6 +145,7 @@ std::filesystem::path DemRunner::checkpoint() {
     a.put_string(std::string("pendular ") + PENDULAR_VERSION_STRING);
     a.put_string(params_.to_toml());
     a.put<std::int32_t>(threads_);
+    sim_.refresh_loads(); // a checkpoint holds the loads of its step
     save_run_state(a, sim_, protocol_, cursor_);
     recorder_->save(a);
     a.put<std::uint8_t>(vtk_.has_value());

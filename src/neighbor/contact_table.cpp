@@ -1,6 +1,33 @@
 #include "neighbor/contact_table.hpp"
 
+#include <stdexcept>
+
 namespace pendular {
+
+namespace {
+constexpr std::uint32_t no_pair = 0xFFFFFFFFu;
+
+/// Makes room for n elements with a sixteenth to spare: the pair count drifts up and down from
+/// rebuild to rebuild, and an array that grew by one pair each time would be reallocated each
+/// time (past glibc's 32 MB mmap threshold, 400 000 spheres here, every reallocation is a
+/// fresh mapping whose pages fault in one by one: 0.4 s of a rebuild).
+template <class T> void reserve_with_slack(std::vector<T>& v, std::size_t n) {
+    if (v.capacity() < n) v.reserve(n + n / 16);
+}
+
+/// v[c] <- old v[from[c]] (or `zero` for a new pair), built in `scratch` and swapped in: the
+/// old storage becomes the scratch of the next array of the same type, so that rebuilds reuse
+/// memory instead of allocating (and page-faulting) a new table every time.
+template <class T>
+void remap(std::vector<T>& v, std::vector<T>& scratch, const std::vector<std::uint32_t>& from,
+           const T& zero) {
+    reserve_with_slack(scratch, from.size());
+    scratch.resize(from.size());
+    for (std::size_t c = 0; c < from.size(); ++c)
+        scratch[c] = from[c] != no_pair ? v[from[c]] : zero;
+    v.swap(scratch);
+}
+} // namespace
 
 void ContactTable::resize(std::size_t n) {
     i.resize(n);
@@ -30,32 +57,28 @@ void ContactTable::build_csr(std::size_t n_spheres) {
         csr_contact[fill[i[c]]++] = static_cast<std::uint32_t>(2 * c);
         csr_contact[fill[j[c]]++] = static_cast<std::uint32_t>(2 * c + 1);
     }
+    index_pair_ranges();
 }
 
-namespace {
-constexpr std::uint32_t no_pair = 0xFFFFFFFFu;
-
-/// Makes room for n elements with a sixteenth to spare: the pair count drifts up and down from
-/// rebuild to rebuild, and an array that grew by one pair each time would be reallocated each
-/// time (past glibc's 32 MB mmap threshold, 400 000 spheres here, every reallocation is a
-/// fresh mapping whose pages fault in one by one: 0.4 s of a rebuild).
-template <class T> void reserve_with_slack(std::vector<T>& v, std::size_t n) {
-    if (v.capacity() < n) v.reserve(n + n / 16);
+void ContactTable::index_pair_ranges() {
+    const std::size_t n = csr_offset.empty() ? 0 : csr_offset.size() - 1;
+    reserve_with_slack(first_pair, n);
+    reserve_with_slack(last_pair, n);
+    first_pair.resize(n);
+    last_pair.resize(n);
+    for (std::size_t s = 0; s < n; ++s) {
+        const std::uint32_t b = csr_offset[s], e = csr_offset[s + 1];
+        // Entries are in ascending pair order.
+        first_pair[s] = b < e ? csr_pair(csr_contact[b]) : 1;
+        last_pair[s] = b < e ? csr_pair(csr_contact[e - 1]) : 0;
+    }
 }
 
-/// v[c] <- old v[from[c]] (or `zero` for a new pair), built in `scratch` and swapped in: the
-/// old storage becomes the scratch of the next array of the same type, so that rebuilds reuse
-/// memory instead of allocating (and page-faulting) a new table every time.
-template <class T>
-void remap(std::vector<T>& v, std::vector<T>& scratch, const std::vector<std::uint32_t>& from,
-           const T& zero) {
-    reserve_with_slack(scratch, from.size());
-    scratch.resize(from.size());
-    for (std::size_t c = 0; c < from.size(); ++c)
-        scratch[c] = from[c] != no_pair ? v[from[c]] : zero;
-    v.swap(scratch);
+void ContactTable::require_loads() const {
+    if (!loads_current)
+        throw std::logic_error("the pairs' loads are stale: call Simulation::update_diagnostics() "
+                               "after a step before reading contact forces");
 }
-} // namespace
 
 void ContactTable::merge_pairs(const std::vector<std::uint32_t>& new_i,
                                const std::vector<std::uint32_t>& new_j, std::size_t n_spheres) {

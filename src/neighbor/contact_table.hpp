@@ -44,13 +44,25 @@ struct ContactTable {
     std::vector<std::uint32_t> csr_offset; ///< size n_spheres+1
     /// Pairs of each sphere, ascending: entry = 2 c + 1 if the sphere is the pair's j, 2 c if i.
     std::vector<std::uint32_t> csr_contact;
+    /// Lowest and highest pair index of each sphere (from the CSR; first > last: no pair). A
+    /// pass that sums forces per sphere itself uses them to find the spheres whose pairs all
+    /// fall in one thread's range.
+    std::vector<std::uint32_t> first_pair, last_pair;
     /// Pair index of a CSR entry.
     static std::uint32_t csr_pair(std::uint32_t entry) { return entry >> 1; }
     /// True if the sphere of a CSR entry is the pair's j.
     static bool csr_is_j(std::uint32_t entry) { return entry & 1u; }
 
+    /// False after a step whose contact pass summed the sphere forces itself without storing
+    /// the pairs' loads (Simulation::update_diagnostics() stores them again).
+    bool loads_current = true;
+    /// Throws std::logic_error if the loads are stale (an analysis read them too early).
+    void require_loads() const;
     /// Contact force on j (N), without the capillary part (on i it is the opposite).
-    Vec3 contact_force(std::size_t c) const { return load[c].force + f_cap[c] * normal[c]; }
+    Vec3 contact_force(std::size_t c) const {
+        if (!loads_current) require_loads();
+        return load[c].force + f_cap[c] * normal[c];
+    }
     /// Branch vector x_j - x_i (m), from the gap and the radii.
     Vec3 branch(std::size_t c, const std::vector<double>& radius) const {
         return (gap[c] + radius[i[c]] + radius[j[c]]) * normal[c];
@@ -63,8 +75,10 @@ struct ContactTable {
     std::size_t size() const { return i.size(); }
     /// Resizes every per-pair array (new entries zeroed).
     void resize(std::size_t n);
-    /// Rebuilds the CSR index for `n_spheres` spheres.
+    /// Rebuilds the CSR index for `n_spheres` spheres (and first_pair / last_pair).
     void build_csr(std::size_t n_spheres);
+    /// Recomputes first_pair / last_pair from the CSR (after reading a checkpoint).
+    void index_pair_ranges();
     /// Replaces the pair list with `pairs` (sorted by (i, j)), carrying over the history of pairs
     /// present in both lists (merge on (i, j)); pairs that left the list lose their history.
     void merge_pairs(const std::vector<std::uint32_t>& new_i,

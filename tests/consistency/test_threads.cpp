@@ -6,17 +6,20 @@
 #include <cstring>
 #include <gtest/gtest.h>
 #include <omp.h>
+#include <stdexcept>
 
 using namespace pendular;
 
 namespace {
-Simulation run_steps(int threads, int steps, double skin = DemConfig{}.verlet_skin) {
+Simulation run_steps(int threads, int steps, double skin = DemConfig{}.verlet_skin,
+                     bool sum_in_contact_pass = true) {
     omp_set_num_threads(threads);
     DemConfig c;
     c.verlet_skin = skin;
     c.cloud.spheres = 300;
     c.cloud.seed = 11;
     Simulation sim = build_simulation(c);
+    sim.sum_in_contact_pass = sum_in_contact_pass;
     Protocol protocol = build_protocol(c);
     RunControl rc = make_run_control(c);
     choose_time_step(sim, rc);
@@ -60,6 +63,33 @@ TEST(Threads, VerletSkinDoesNotChangeResults) {
     EXPECT_TRUE(same_bits(a.particles.v, b.particles.v));
     EXPECT_TRUE(same_bits(a.particles.w, b.particles.w));
     EXPECT_EQ(a.walls.force, b.walls.force);
+    omp_set_num_threads(omp_get_num_procs());
+}
+
+// A dry step sums the sphere forces inside the contact pass, each thread those of the spheres
+// whose pairs all lie in its range and the others after a barrier; the pairs' loads are
+// stored only on demand. Same terms in the same order as storing the loads and gathering
+// them: the same bits, on one thread and on two, loads included once refreshed.
+TEST(Threads, SumInContactPassEqualsGather) {
+    for (int threads : {1, 2}) {
+        Simulation a = run_steps(threads, 3000, DemConfig{}.verlet_skin, true);
+        const Simulation b = run_steps(threads, 3000, DemConfig{}.verlet_skin, false);
+        EXPECT_FALSE(a.pairs.loads_current);
+        EXPECT_THROW(a.pairs.contact_force(0), std::logic_error);
+        a.update_diagnostics();
+        ASSERT_TRUE(a.pairs.loads_current);
+        EXPECT_TRUE(same_bits(a.particles.x, b.particles.x)) << threads << " threads";
+        EXPECT_TRUE(same_bits(a.particles.v, b.particles.v)) << threads << " threads";
+        EXPECT_TRUE(same_bits(a.particles.w, b.particles.w)) << threads << " threads";
+        EXPECT_TRUE(same_bits(a.particles.f, b.particles.f)) << threads << " threads";
+        EXPECT_TRUE(same_bits(a.particles.torque, b.particles.torque)) << threads << " threads";
+        EXPECT_TRUE(same_bits(a.pairs.shear, b.pairs.shear)) << threads << " threads";
+        ASSERT_EQ(a.pairs.load.size(), b.pairs.load.size());
+        EXPECT_EQ(std::memcmp(a.pairs.load.data(), b.pairs.load.data(),
+                              a.pairs.load.size() * sizeof(PairLoad)),
+                  0)
+            << threads << " threads";
+    }
     omp_set_num_threads(omp_get_num_procs());
 }
 
