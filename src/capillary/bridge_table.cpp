@@ -212,39 +212,27 @@ BridgeTable BridgeTable::load_or_build(const BridgeTableSpec& spec, const std::s
         (std::filesystem::path(cache_dir) / fmt::format("bridge_table_{:016x}", fnv1a(k))).string();
     const std::string bin = stem + ".bin", meta = stem + ".json";
     // Try the cache: the metadata must carry the identical key and the data the right size.
-    {
-        std::ifstream mj(meta);
-        std::ifstream bj(bin, std::ios::binary);
-        if (mj && bj) {
-            try {
-                nlohmann::json j;
-                mj >> j;
-                if (j.at("key").get<std::string>() == k) {
-                    BridgeTable t;
-                    t.layout(spec, j.at("step").get<double>());
-                    t.nr_ = j.at("ratio_nodes").get<int>();
-                    t.ns_ = j.at("suction_nodes").get<int>();
-                    t.js0_ = j.at("ln_s_first_node").get<int>();
-                    t.nodes_.assign(static_cast<std::size_t>(t.nr_ * t.ns_), Node{});
-                    const auto bytes = static_cast<std::streamsize>(t.nodes_.size() * sizeof(Node));
-                    bj.read(reinterpret_cast<char*>(t.nodes_.data()), bytes);
-                    if (bj.gcount() == bytes && bj.peek() == std::char_traits<char>::eof()) {
-                        const auto& e = j.at("error_bound");
-                        t.bound_.force = e.at("force").get<double>();
-                        t.bound_.volume = e.at("volume").get<double>();
-                        t.bound_.rupture = e.at("rupture").get<double>();
-                        t.bound_.force_last_percent = e.at("force_last_percent").get<double>();
-                        t.bound_.volume_last_percent = e.at("volume_last_percent").get<double>();
-                        t.bound_.safety = e.at("safety").get<double>();
-                        t.bound_.checks = e.at("checks").get<int>();
-                        t.cache_file_ = bin;
-                        return t;
-                    }
-                }
-            } catch (const std::exception&) {
-                // unreadable cache: rebuild below
-            }
-        }
+    BridgeTable cached;
+    if (detail::read_table_cache(bin, meta, k, [&](const nlohmann::json& j, std::istream& data) {
+            BridgeTable& t = cached;
+            t.layout(spec, j.at("step").get<double>());
+            t.nr_ = j.at("ratio_nodes").get<int>();
+            t.ns_ = j.at("suction_nodes").get<int>();
+            t.js0_ = j.at("ln_s_first_node").get<int>();
+            t.nodes_.assign(static_cast<std::size_t>(t.nr_ * t.ns_), Node{});
+            if (!detail::read_nodes(data, t.nodes_)) return false;
+            const auto& e = j.at("error_bound");
+            t.bound_.force = e.at("force").get<double>();
+            t.bound_.volume = e.at("volume").get<double>();
+            t.bound_.rupture = e.at("rupture").get<double>();
+            t.bound_.force_last_percent = e.at("force_last_percent").get<double>();
+            t.bound_.volume_last_percent = e.at("volume_last_percent").get<double>();
+            t.bound_.safety = e.at("safety").get<double>();
+            t.bound_.checks = e.at("checks").get<int>();
+            return true;
+        })) {
+        cached.cache_file_ = bin;
+        return cached;
     }
     BridgeTable t = build(spec);
     nlohmann::json j;

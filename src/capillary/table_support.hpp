@@ -1,6 +1,6 @@
 #pragma once
 /// Internal helpers shared by the bridge tables (bridge_table.cpp, volume_bridge_table.cpp):
-/// 4-point Lagrange weights on a uniform grid and the cache-key hash.
+/// 4-point Lagrange weights on a uniform grid, the cache-key hash, the cache files.
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -12,6 +12,7 @@
 #include <string>
 #include <system_error>
 #include <unistd.h>
+#include <vector>
 
 namespace pendular::capillary::detail {
 
@@ -61,6 +62,32 @@ inline bool write_table_cache(const std::filesystem::path& cache_dir, const std:
     std::filesystem::rename(tmp + ".bin", bin, ec);
     if (!ec) std::filesystem::rename(tmp + ".json", meta, ec);
     return !ec;
+}
+
+/// Reads a table's cache written by write_table_cache: `meta` must hold `key`, and
+/// `fill(meta_json, data_stream)` reads the rest (returning false if it does not match).
+/// Returns false, so that the caller builds the table, when a file is missing, unreadable or
+/// does not match.
+template <class Fill>
+bool read_table_cache(const std::string& bin, const std::string& meta, const std::string& key,
+                      Fill&& fill) {
+    std::ifstream mj(meta);
+    std::ifstream bj(bin, std::ios::binary);
+    if (!mj || !bj) return false;
+    try {
+        nlohmann::json j;
+        mj >> j;
+        return j.at("key").get<std::string>() == key && fill(j, bj);
+    } catch (const std::exception&) {
+        return false; // unreadable cache
+    }
+}
+
+/// Reads exactly `nodes.size()` nodes and checks that nothing follows them.
+template <class Node> bool read_nodes(std::istream& in, std::vector<Node>& nodes) {
+    const auto bytes = static_cast<std::streamsize>(nodes.size() * sizeof(Node));
+    in.read(reinterpret_cast<char*>(nodes.data()), bytes);
+    return in.gcount() == bytes && in.peek() == std::char_traits<char>::eof();
 }
 
 } // namespace pendular::capillary::detail

@@ -257,42 +257,29 @@ VolumeBridgeTable VolumeBridgeTable::load_or_build(const VolumeTableSpec& spec,
     const std::string stem =
         (std::filesystem::path(cache_dir) / fmt::format("volume_table_{:016x}", fnv1a(k))).string();
     const std::string bin = stem + ".bin", meta = stem + ".json";
-    {
-        std::ifstream mj(meta);
-        std::ifstream bj(bin, std::ios::binary);
-        if (mj && bj) {
-            try {
-                nlohmann::json j;
-                mj >> j;
-                if (j.at("key").get<std::string>() == k) {
-                    VolumeBridgeTable t;
-                    t.layout(spec, j.at("ratio_step").get<double>(),
-                             j.at("volume_step").get<double>());
-                    t.nr_ = j.at("ratio_nodes").get<int>();
-                    t.nv_ = j.at("volume_nodes").get<int>();
-                    t.lv0_ = j.at("ln_v_first_node").get<double>();
-                    t.nodes_.assign(static_cast<std::size_t>(t.nr_ * t.nv_), Node{});
-                    const auto bytes = static_cast<std::streamsize>(t.nodes_.size() * sizeof(Node));
-                    bj.read(reinterpret_cast<char*>(t.nodes_.data()), bytes);
-                    if (bj.gcount() == bytes && bj.peek() == std::char_traits<char>::eof()) {
-                        const auto& e = j.at("error_bound");
-                        t.bound_.force = e.at("force").get<double>();
-                        t.bound_.suction = e.at("suction").get<double>();
-                        t.bound_.force_interpolation = e.at("force_interpolation").get<double>();
-                        t.bound_.rupture = e.at("rupture").get<double>();
-                        t.bound_.force_last_percent = e.at("force_last_percent").get<double>();
-                        t.bound_.safety = e.at("safety").get<double>();
-                        t.bound_.checks = e.at("checks").get<int>();
-                        for (const auto& row : e.at("force_by_volume"))
-                            t.bound_.force_by_volume.push_back(row.at("force").get<double>());
-                        t.cache_file_ = bin;
-                        return t;
-                    }
-                }
-            } catch (const std::exception&) {
-                // unreadable cache: rebuild below
-            }
-        }
+    VolumeBridgeTable cached;
+    if (detail::read_table_cache(bin, meta, k, [&](const nlohmann::json& j, std::istream& data) {
+            VolumeBridgeTable& t = cached;
+            t.layout(spec, j.at("ratio_step").get<double>(), j.at("volume_step").get<double>());
+            t.nr_ = j.at("ratio_nodes").get<int>();
+            t.nv_ = j.at("volume_nodes").get<int>();
+            t.lv0_ = j.at("ln_v_first_node").get<double>();
+            t.nodes_.assign(static_cast<std::size_t>(t.nr_ * t.nv_), Node{});
+            if (!detail::read_nodes(data, t.nodes_)) return false;
+            const auto& e = j.at("error_bound");
+            t.bound_.force = e.at("force").get<double>();
+            t.bound_.suction = e.at("suction").get<double>();
+            t.bound_.force_interpolation = e.at("force_interpolation").get<double>();
+            t.bound_.rupture = e.at("rupture").get<double>();
+            t.bound_.force_last_percent = e.at("force_last_percent").get<double>();
+            t.bound_.safety = e.at("safety").get<double>();
+            t.bound_.checks = e.at("checks").get<int>();
+            for (const auto& row : e.at("force_by_volume"))
+                t.bound_.force_by_volume.push_back(row.at("force").get<double>());
+            return true;
+        })) {
+        cached.cache_file_ = bin;
+        return cached;
     }
     VolumeBridgeTable t = build(spec);
     nlohmann::json j;

@@ -89,6 +89,29 @@ TEST(VolumeBridgeTable, InterpolationWithinMeasuredBound) {
 }
 
 // Outside the covered range: an InputError that names the value and the range.
+// The cache returns the identical table with its bound; a damaged cache is rebuilt, not read.
+TEST(VolumeBridgeTable, CacheRoundTripAndDamagedCache) {
+    const std::string dir =
+        (std::filesystem::temp_directory_path() / "pendular-test-volume-table-cache").string();
+    std::filesystem::remove_all(dir);
+    const VolumeBridgeTable a = VolumeBridgeTable::load_or_build(small_spec(), dir);
+    ASSERT_FALSE(a.cache_file().empty());
+    EXPECT_GT(a.build_seconds(), 0.0);
+    const VolumeBridgeTable b = VolumeBridgeTable::load_or_build(small_spec(), dir);
+    EXPECT_EQ(b.build_seconds(), 0.0); // loaded
+    const BridgeCurve ca = a.curve(1.2, 0.05), cb = b.curve(1.2, 0.05);
+    EXPECT_EQ(ca.rupture_gap, cb.rupture_gap);
+    EXPECT_EQ(ca.force, cb.force);
+    EXPECT_EQ(b.error_bound().force, a.error_bound().force);
+    EXPECT_EQ(b.error_bound().force_by_volume, a.error_bound().force_by_volume);
+    // One byte too many: the data no longer match the metadata.
+    std::ofstream(a.cache_file(), std::ios::binary | std::ios::app).put('x');
+    const VolumeBridgeTable c = VolumeBridgeTable::load_or_build(small_spec(), dir);
+    EXPECT_GT(c.build_seconds(), 0.0); // rebuilt
+    EXPECT_EQ(c.curve(1.2, 0.05).force, ca.force);
+    std::filesystem::remove_all(dir);
+}
+
 TEST(VolumeBridgeTable, OutOfRangeIsAnErrorNamingTheRange) {
     const VolumeBridgeTable& t = small_table();
     try {
