@@ -23,6 +23,7 @@
 #include <cmath>
 #include <cstdint>
 #include <omp.h>
+#include <stdexcept>
 #include <vector>
 
 namespace pendular {
@@ -55,6 +56,9 @@ public:
     /// thread or several: the same bits.
     void compute_summed(ParticleStore& p, ContactTable& t, double dt) override {
         const std::size_t n = p.size(), n_blocks = blocks(t);
+        if (t.first_pair.size() != n || t.csr_offset.size() != n + 1)
+            throw std::logic_error("contact pass: the pair table is not indexed for these "
+                                   "spheres (rebuild the neighbour lists first)");
         const int max_threads = omp_get_max_threads();
         balance_.prepare(max_threads);
         owner_.resize(n);
