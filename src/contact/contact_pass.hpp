@@ -78,10 +78,10 @@ public:
             shared.clear();
             const std::size_t s_first = n * std::size_t(th) / std::size_t(nt);
             const std::size_t s_last = n * std::size_t(th + 1) / std::size_t(nt);
+            std::fill(p.f[0].data() + 3 * s_first, p.f[0].data() + 3 * s_last, 0.0);
+            std::fill(p.torque[0].data() + 3 * s_first, p.torque[0].data() + 3 * s_last, 0.0);
             for (std::size_t s = s_first; s < s_last; ++s) {
-                p.f[s].setZero();
-                p.torque[s].setZero();
-                owner_[s] = owner(t, s, nt);
+                owner_[s] = owner(t, s);
                 if (owner_[s] == straddles) shared.push_back(std::uint32_t(s));
             }
 #pragma omp barrier
@@ -175,13 +175,13 @@ private:
     }
 
     /// The thread whose range of pairs holds every pair of sphere s, or `straddles`.
-    std::uint16_t owner(const ContactTable& t, std::size_t s, int nt) const {
+    std::uint16_t owner(const ContactTable& t, std::size_t s) const {
         const std::uint32_t lo = t.first_pair[s], hi = t.last_pair[s];
         if (lo > hi) return no_pairs;
-        if (nt >= int(no_pairs)) return straddles;
-        const auto end = splits_.begin() + nt + 1;
-        const auto u = std::upper_bound(splits_.begin() + 1, end, std::size_t(lo));
-        return std::size_t(hi) < *u ? std::uint16_t(u - splits_.begin() - 1) : straddles;
+        // Threads' ranges are few and sorted, and lo mostly grows with s: a short scan.
+        std::size_t u = 0;
+        while (splits_[u + 1] <= lo) ++u;
+        return hi < splits_[u + 1] && u < no_pairs ? std::uint16_t(u) : straddles;
     }
 
     /// One block of 64 pairs: geometry, law, pair table; then either the pairs' loads stored
