@@ -1,20 +1,29 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# pendular_test(NAME LABEL LIBS... SOURCES...): one GoogleTest executable under a ctest label
-# (unit, consistency, validation, regression).
+# pendular_test(NAME LABEL [PROCESSORS N] LIBS... SOURCES...): one GoogleTest executable under
+# a ctest label (unit, consistency, validation, regression).
 function(pendular_test name label)
-  cmake_parse_arguments(T "" "" "LIBS;SOURCES" ${ARGN})
+  cmake_parse_arguments(T "" "PROCESSORS" "LIBS;SOURCES" ${ARGN})
+  if(NOT T_PROCESSORS)
+    set(T_PROCESSORS 1)
+  endif()
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE PENDULAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                              PENDULAR_BINARY="$<TARGET_FILE:pendular>")
   pendular_warnings(${name})
-  # One OpenMP thread per test (ctest runs tests side by side; tests that compare thread
-  # counts set them explicitly), and no spin-waiting on an oversubscribed machine.
-  gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60
-                       ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=passive")
+  # One OpenMP thread per test: ctest runs tests side by side, and OpenMP threads that wait
+  # for a descheduled partner at every barrier made a 0.03 s test take 46 s. Tests that
+  # compare thread counts set them explicitly and reserve that many cores (PROCESSORS), so
+  # that nothing runs beside them. Single values only: gtest_discover_tests (CMake 3.25)
+  # splits a list-valued property, and DISCOVERY_TIMEOUT must come before PROPERTIES (after
+  # it, it ended the property list and the environment was dropped: every test ran on all
+  # cores).
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
+                       PROPERTIES LABELS ${label} ENVIRONMENT "OMP_NUM_THREADS=1"
+                                  PROCESSORS ${T_PROCESSORS})
 endfunction()
 
 # ---- core / io ----
@@ -27,7 +36,8 @@ pendular_test(test_contact_law unit LIBS pendular_drivers SOURCES unit/test_cont
 pendular_test(test_neighbors unit LIBS pendular_drivers SOURCES unit/test_neighbors.cpp)
 pendular_test(test_dem_scenario unit LIBS pendular_io SOURCES unit/test_dem_scenario.cpp)
 add_dependencies(test_dem_scenario pendular)
-pendular_test(test_threads consistency LIBS pendular_drivers SOURCES consistency/test_threads.cpp)
+pendular_test(test_threads consistency PROCESSORS 2 LIBS pendular_drivers
+              SOURCES consistency/test_threads.cpp)
 pendular_test(test_dem_collision validation LIBS pendular_drivers
               SOURCES validation/test_dem_collision.cpp)
 pendular_test(test_fabric unit LIBS pendular_analysis SOURCES unit/test_fabric.cpp)
@@ -46,7 +56,7 @@ pendular_test(test_capillary_table unit LIBS pendular_capillary nlohmann_json::n
               SOURCES unit/test_capillary_table.cpp)
 pendular_test(test_capillary_volume_table unit LIBS pendular_capillary nlohmann_json::nlohmann_json
               SOURCES unit/test_capillary_volume_table.cpp)
-pendular_test(test_capillary_table_threads consistency LIBS pendular_capillary OpenMP::OpenMP_CXX
+pendular_test(test_capillary_table_threads consistency PROCESSORS 2 LIBS pendular_capillary OpenMP::OpenMP_CXX
               SOURCES unit/test_capillary_table_threads.cpp)
 pendular_test(test_bridge_cli unit LIBS nlohmann_json::nlohmann_json SOURCES unit/test_bridge_cli.cpp)
 add_dependencies(test_bridge_cli pendular)
@@ -74,7 +84,7 @@ if(PENDULAR_BUILD_PYTHON)
   add_test(NAME python_tests
            COMMAND ${CMAKE_COMMAND} -E env
                    "PYTHONPATH=${PROJECT_BINARY_DIR}/python:${PROJECT_SOURCE_DIR}/python"
-                   "PENDULAR_BINARY=$<TARGET_FILE:pendular>"
+                   "PENDULAR_BINARY=$<TARGET_FILE:pendular>" "OMP_NUM_THREADS=1"
                    /usr/bin/python3 -m pytest ${CMAKE_CURRENT_SOURCE_DIR}/python -q -p no:cacheprovider
            WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
   set_tests_properties(python_tests PROPERTIES LABELS python TIMEOUT 300)
