@@ -107,20 +107,7 @@ public:
     void refresh_loads(const ParticleStore& p, ContactTable& t) const override {
         const std::size_t n_pairs = t.size();
 #pragma omp parallel for schedule(static)
-        for (std::size_t c = 0; c < n_pairs; ++c) {
-            PairLoad load;
-            if (t.gap[c] < 0.0) {
-                const double overlap = -t.gap[c];
-                const V n = plain(t.normal[c]);
-                const V f =
-                    law_.force(p.radius[t.i[c]], p.radius[t.j[c]], overlap, n, plain(t.shear[c]));
-                const V nf = cross(n, f);
-                load.force = Vec3(f.x, f.y, f.z);
-                load.n_cross_f = Vec3(nf.x, nf.y, nf.z);
-                load.half_overlap = 0.5 * overlap;
-            }
-            t.load[c] = load;
-        }
+        for (std::size_t c = 0; c < n_pairs; ++c) t.load[c] = load_from_table(p, t, c);
         t.loads_current = true;
     }
 
@@ -224,24 +211,33 @@ private:
         }
     }
 
+    /// The load the kernel gave pair c (scatter's), from the pair table after the pass.
+    PairLoad load_from_table(const ParticleStore& p, const ContactTable& t, std::size_t c) const {
+        PairLoad load;
+        if (!(t.gap[c] < 0.0)) return load;
+        const double overlap = -t.gap[c];
+        const V n = plain(t.normal[c]);
+        const V f = law_.force(p.radius[t.i[c]], p.radius[t.j[c]], overlap, n, plain(t.shear[c]));
+        const V nf = cross(n, f);
+        load.force = Vec3(f.x, f.y, f.z);
+        load.n_cross_f = Vec3(nf.x, nf.y, nf.z);
+        load.half_overlap = 0.5 * overlap;
+        return load;
+    }
+
     /// Force and torque of sphere s from the pair table after the pass: the same terms in the
-    /// same order as add_to_spheres and the gather.
+    /// same order as add_to_spheres and the gather (a pair that does not touch adds nothing).
     void sum_from_table(ParticleStore& p, const ContactTable& t, std::size_t s) const {
         Vec3 f = Vec3::Zero(), tq = Vec3::Zero();
         for (std::uint32_t k = t.csr_offset[s]; k < t.csr_offset[s + 1]; ++k) {
             const std::uint32_t e = t.csr_contact[k], c = ContactTable::csr_pair(e);
             if (!(t.gap[c] < 0.0)) continue;
-            const double overlap = -t.gap[c];
-            const V n = plain(t.normal[c]);
-            const V fc =
-                law_.force(p.radius[t.i[c]], p.radius[t.j[c]], overlap, n, plain(t.shear[c]));
-            const V nf = cross(n, fc);
-            const double arm = p.radius[s] - 0.5 * overlap;
+            const PairLoad l = load_from_table(p, t, c);
             if (ContactTable::csr_is_j(e))
-                f += Vec3(fc.x, fc.y, fc.z);
+                f += l.force;
             else
-                f -= Vec3(fc.x, fc.y, fc.z);
-            tq -= arm * Vec3(nf.x, nf.y, nf.z);
+                f -= l.force;
+            tq -= (p.radius[s] - l.half_overlap) * l.n_cross_f;
         }
         p.f[s] = f;
         p.torque[s] = tq;
