@@ -52,8 +52,8 @@ public:
     /// Sums in the pass: each thread adds the forces of its touching pairs straight into the
     /// spheres whose pairs all lie in its own range of pairs, in pair order, as the gather
     /// would. The few spheres whose pairs straddle two threads' ranges (about 4 % of 10 000 on
-    /// two threads) are summed after a barrier from the pair table, in the same order. One
-    /// thread or several: the same bits.
+    /// two threads) are summed after a barrier, in the same order, from the loads that their
+    /// pairs alone store. One thread or several: the same bits.
     void compute_summed(ParticleStore& p, ContactTable& t, double dt) override {
         const std::size_t n = p.size(), n_blocks = blocks(t);
         if (t.first_pair.size() != n || t.csr_offset.size() != n + 1)
@@ -63,7 +63,7 @@ public:
         balance_.prepare(max_threads);
         owner_.resize(n);
         shared_.resize(std::size_t(max_threads));
-        plan_splits(t.size(), n_blocks, max_threads);
+        bool new_owners = plan_splits(t, n, n_blocks, max_threads);
         int used = 1;
 #pragma omp parallel
         {
@@ -72,23 +72,25 @@ public:
             if (nt != max_threads) { // a smaller team than planned (never, in practice)
 #pragma omp barrier
 #pragma omp single
-                plan_splits(t.size(), n_blocks, nt);
+                new_owners = plan_splits(t, n, n_blocks, nt);
             }
-            std::vector<std::uint32_t>& shared = shared_[std::size_t(th)];
-            shared.clear();
             const std::size_t s_first = n * std::size_t(th) / std::size_t(nt);
             const std::size_t s_last = n * std::size_t(th + 1) / std::size_t(nt);
             std::fill(p.f[0].data() + 3 * s_first, p.f[0].data() + 3 * s_last, 0.0);
             std::fill(p.torque[0].data() + 3 * s_first, p.torque[0].data() + 3 * s_last, 0.0);
-            for (std::size_t s = s_first; s < s_last; ++s) {
-                owner_[s] = owner(t, s);
-                if (owner_[s] == straddles) shared.push_back(std::uint32_t(s));
+            if (new_owners) {
+                std::vector<std::uint32_t>& shared = shared_[std::size_t(th)];
+                shared.clear();
+                for (std::size_t s = s_first; s < s_last; ++s) {
+                    owner_[s] = owner(t, s);
+                    if (owner_[s] == straddles) shared.push_back(std::uint32_t(s));
+                }
             }
 #pragma omp barrier
             const double start = omp_get_wtime();
             const Sums sums{p.f.data(), p.torque.data(), owner_.data(), std::uint16_t(th)};
-            const std::size_t first = balance_.begin(n_blocks, th, nt);
-            const std::size_t last = balance_.begin(n_blocks, th + 1, nt);
+            const std::size_t first = block_split_[std::size_t(th)];
+            const std::size_t last = block_split_[std::size_t(th) + 1];
             for (std::size_t b = first; b < last; ++b) run_block(p, t, dt, b, &sums);
             balance_.record(th, last - first, omp_get_wtime() - start);
 #pragma omp barrier
@@ -97,7 +99,7 @@ public:
                 const auto& list = shared_[std::size_t(u)];
                 const std::size_t k0 = list.size() * std::size_t(th) / std::size_t(nt);
                 const std::size_t k1 = list.size() * std::size_t(th + 1) / std::size_t(nt);
-                for (std::size_t k = k0; k < k1; ++k) sum_from_table(p, t, list[k]);
+                for (std::size_t k = k0; k < k1; ++k) sum_straddling(p, t, list[k]);
             }
         }
         balance_.update(used);
@@ -154,11 +156,33 @@ private:
         return {a.x(), a.y(), a.z()};
     }
 
-    /// splits_[u]: the first pair of thread u's range (u = nt: the number of pairs).
-    void plan_splits(std::size_t n_pairs, std::size_t n_blocks, int nt) {
-        splits_.resize(std::size_t(nt) + 1);
-        for (int u = 0; u <= nt; ++u)
-            splits_[std::size_t(u)] = std::min(n_pairs, balance_.begin(n_blocks, u, nt) * block);
+    /// The threads' ranges of blocks (block_split_[u]: thread u's first; u = nt: the number
+    /// of blocks) and of pairs (splits_). Keeps the current ranges, and with them the sphere
+    /// owners, while the balance's ranges stay within a few blocks of them and the pair table
+    /// is the same: working out the owners took as long as the straddling spheres' sums.
+    /// Returns true if the owners must be worked out again.
+    bool plan_splits(const ContactTable& t, std::size_t n_spheres, std::size_t n_blocks, int nt) {
+        const std::size_t m = std::size_t(nt) + 1;
+        const std::size_t tolerance = std::max<std::size_t>(1, n_blocks / 256);
+        bool keep = owners_table_ == &t && owners_index_ == t.index_version &&
+                    owners_pairs_ == t.size() && owners_spheres_ == n_spheres &&
+                    block_split_.size() == m && block_split_.back() == n_blocks;
+        for (int u = 1; keep && u < nt; ++u) {
+            const std::size_t wanted = balance_.begin(n_blocks, u, nt), now = block_split_[u];
+            keep = (wanted > now ? wanted - now : now - wanted) <= tolerance;
+        }
+        if (keep) return false;
+        block_split_.resize(m);
+        splits_.resize(m);
+        for (int u = 0; u < nt + 1; ++u) {
+            block_split_[std::size_t(u)] = balance_.begin(n_blocks, u, nt);
+            splits_[std::size_t(u)] = std::min(t.size(), block_split_[std::size_t(u)] * block);
+        }
+        owners_table_ = &t;
+        owners_index_ = t.index_version;
+        owners_pairs_ = t.size();
+        owners_spheres_ = n_spheres;
+        return true;
     }
 
     /// The thread whose range of pairs holds every pair of sphere s, or `straddles`.
@@ -189,11 +213,21 @@ private:
 
     /// The touching pairs' forces on the spheres `sums.me` owns, in pair order (that of the
     /// gather: each sphere's pairs ascending; a pair that does not touch adds nothing).
+    /// A pair with a straddling sphere (the other's owner is `me`: the pair lies in my range)
+    /// also stores its load, which sum_straddling() reads after the barrier.
     static void add_to_spheres(const Geometry& g, const Lanes& l, std::size_t begin,
-                               std::size_t touching, const ContactTable& t, const Sums& sums) {
+                               std::size_t touching, ContactTable& t, const Sums& sums) {
         for (std::size_t q = 0; q < touching; ++q) {
             const std::size_t c = begin + g.pair_of[q], i = t.i[c], j = t.j[c];
             const double half_overlap = 0.5 * l.overlap[q];
+            if (sums.owner[i] != sums.me || sums.owner[j] != sums.me) {
+                PairLoad& load = t.load[c];
+                for (int a = 0; a < 3; ++a) {
+                    load.force[a] = l.force[a][q];
+                    load.n_cross_f[a] = l.n_cross_f[a][q];
+                }
+                load.half_overlap = half_overlap;
+            }
             if (sums.owner[i] == sums.me) {
                 const double arm = l.ri[q] - half_overlap;
                 for (int a = 0; a < 3; ++a) {
@@ -225,14 +259,15 @@ private:
         return load;
     }
 
-    /// Force and torque of sphere s from the pair table after the pass: the same terms in the
-    /// same order as add_to_spheres and the gather (a pair that does not touch adds nothing).
-    void sum_from_table(ParticleStore& p, const ContactTable& t, std::size_t s) const {
+    /// Force and torque of a straddling sphere s from the loads its touching pairs stored in
+    /// the pass: the same terms in the same order as add_to_spheres and the gather (a pair
+    /// that does not touch adds nothing, and its load is stale).
+    static void sum_straddling(ParticleStore& p, const ContactTable& t, std::size_t s) {
         Vec3 f = Vec3::Zero(), tq = Vec3::Zero();
         for (std::uint32_t k = t.csr_offset[s]; k < t.csr_offset[s + 1]; ++k) {
             const std::uint32_t e = t.csr_contact[k], c = ContactTable::csr_pair(e);
             if (!(t.gap[c] < 0.0)) continue;
-            const PairLoad l = load_from_table(p, t, c);
+            const PairLoad& l = t.load[c];
             if (ContactTable::csr_is_j(e))
                 f += l.force;
             else
@@ -357,6 +392,11 @@ private:
     std::vector<std::uint16_t> owner_;               ///< per sphere: owning thread or `straddles`
     std::vector<std::vector<std::uint32_t>> shared_; ///< per thread: its straddling spheres
     std::vector<std::size_t> splits_;                ///< first pair of each thread's range, then n
+    std::vector<std::size_t> block_split_;           ///< first block of each thread's range, then n
+    // What the owners were worked out for: table, its index_version, pairs and spheres.
+    const ContactTable* owners_table_ = nullptr;
+    std::uint64_t owners_index_ = 0;
+    std::size_t owners_pairs_ = 0, owners_spheres_ = 0;
 };
 
 } // namespace pendular

@@ -72,6 +72,7 @@ void ContactTable::index_pair_ranges() {
         first_pair[s] = b < e ? csr_pair(csr_contact[b]) : 1;
         last_pair[s] = b < e ? csr_pair(csr_contact[e - 1]) : 0;
     }
+    ++index_version;
 }
 
 void ContactTable::require_loads() const {

@@ -48,6 +48,9 @@ struct ContactTable {
     /// pass that sums forces per sphere itself uses them to find the spheres whose pairs all
     /// fall in one thread's range.
     std::vector<std::uint32_t> first_pair, last_pair;
+    /// Incremented whenever first_pair / last_pair are recomputed: a pass that caches what it
+    /// derived from them (the contact pass's sphere owners) knows when to derive it again.
+    std::uint64_t index_version = 0;
     /// Pair index of a CSR entry.
     static std::uint32_t csr_pair(std::uint32_t entry) { return entry >> 1; }
     /// True if the sphere of a CSR entry is the pair's j.
