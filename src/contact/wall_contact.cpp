@@ -6,10 +6,16 @@ namespace pendular {
 
 void apply_wall_contacts(ParticleStore& p, WallSet& walls, WallContacts& wc,
                          const ContactParams& params) {
-    walls.force.fill(0.0);
-    walls.stiffness.fill(0.0);
+    wc.size_outputs();
+    add_wall_forces(p, walls, wc, params, 0, p.size());
+    sum_wall_loads(walls, wc);
+}
+
+void add_wall_forces(ParticleStore& p, const WallSet& walls, WallContacts& wc,
+                     const ContactParams& params, std::size_t first, std::size_t last) {
     const double mu = std::tan(deg_to_rad(params.wall_friction_angle));
-    for (std::size_t c = 0; c < wc.size(); ++c) {
+    const std::size_t c_end = wc.first_of(last);
+    for (std::size_t c = wc.first_of(first); c < c_end; ++c) {
         const std::uint32_t i = wc.sphere[c];
         const int k = wc.wall[c];
         const int a = WallSet::axis_of(k);
@@ -18,12 +24,14 @@ void apply_wall_contacts(ParticleStore& p, WallSet& walls, WallContacts& wc,
         if (overlap <= 0.0) {
             wc.force[c] = 0.0;
             wc.overlap[c] = 0.0;
+            wc.stiffness[c] = 0.0;
             continue;
         }
         const double kn = 2.0 * params.young_modulus * p.radius[i];
         const double fn = kn * overlap;
         wc.force[c] = fn;
         wc.overlap[c] = overlap;
+        wc.stiffness[c] = kn;
         p.f[i][a] += sgn * fn;
         if (mu > 0.0) {
             // Optional wall friction: kinetic Coulomb drag opposing the sliding velocity of the
@@ -39,8 +47,16 @@ void apply_wall_contacts(ParticleStore& p, WallSet& walls, WallContacts& wc,
                 p.torque[i] += arm.cross(ft);
             }
         }
-        walls.force[k] += fn;
-        walls.stiffness[k] += kn;
+    }
+}
+
+void sum_wall_loads(WallSet& walls, const WallContacts& wc) {
+    walls.force.fill(0.0);
+    walls.stiffness.fill(0.0);
+    for (std::size_t c = 0; c < wc.size(); ++c) {
+        if (!(wc.overlap[c] > 0.0)) continue;
+        walls.force[wc.wall[c]] += wc.force[c];
+        walls.stiffness[wc.wall[c]] += wc.stiffness[c];
     }
 }
 

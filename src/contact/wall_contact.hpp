@@ -1,7 +1,7 @@
 #pragma once
 /// Sphere-wall contacts: the wall acts as a sphere of infinite radius, Kn = 2 E R (spec
-/// section 2); frictionless by default. Serial over the (short) wall candidate list, so the
-/// wall forces are summed in a fixed order.
+/// section 2); frictionless by default. The walls' totals are summed serially over the
+/// (short) candidate list, so in a fixed order.
 #include "contact/contact_params.hpp"
 #include "core/particle_store.hpp"
 #include "core/wall_set.hpp"
@@ -12,5 +12,17 @@ namespace pendular {
 /// Adds the wall forces to p.f, and sets walls.force and walls.stiffness.
 void apply_wall_contacts(ParticleStore& p, WallSet& walls, WallContacts& wc,
                          const ContactParams& params);
+
+/// The first half of apply_wall_contacts for the spheres [first, last): adds their wall forces
+/// to p.f (and p.torque with wall friction) and stores each of their candidates' force, overlap
+/// and stiffness. Threads may run disjoint ranges at once (a sphere's candidates are
+/// consecutive): the integrator's threads call it on the spheres they are about to update.
+/// wc.size_outputs() must have been called since the candidates changed.
+void add_wall_forces(ParticleStore& p, const WallSet& walls, WallContacts& wc,
+                     const ContactParams& params, std::size_t first, std::size_t last);
+
+/// The second half: walls.force and walls.stiffness, summed over the candidates in order (the
+/// same sums, in the same order, whatever the threads' ranges were).
+void sum_wall_loads(WallSet& walls, const WallContacts& wc);
 
 } // namespace pendular

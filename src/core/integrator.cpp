@@ -50,10 +50,17 @@ void integrate_blocks(std::size_t first_block, std::size_t last_block, std::size
 } // namespace
 
 void leapfrog_step(ParticleStore& p, double dt, double damping, ThreadBalance& balance) {
+    leapfrog_step(p, dt, damping, balance, {});
+}
+
+void leapfrog_step(ParticleStore& p, double dt, double damping, ThreadBalance& balance,
+                   const std::function<void(std::size_t, std::size_t)>& before) {
     const std::size_t n = p.size();
     if (n == 0) return;
     const std::size_t n_blocks = (n + block - 1) / block;
     balanced_for(balance, n_blocks, [&](std::size_t first_block, std::size_t last_block) {
+        if (before && first_block < last_block)
+            before(first_block * block, std::min(n, last_block * block));
         integrate_blocks(first_block, last_block, n, dt, damping, p.x.data()->data(),
                          p.v.data()->data(), p.w.data()->data(), p.f.data()->data(),
                          p.torque.data()->data(), p.inv_mass.data(), p.inv_inertia.data());

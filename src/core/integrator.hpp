@@ -4,6 +4,8 @@
 #include "core/particle_store.hpp"
 #include "core/thread_balance.hpp"
 
+#include <functional>
+
 namespace pendular {
 
 /// Advances velocities by dt*F/m and positions by dt*v (the explicit second-order scheme of
@@ -12,6 +14,12 @@ namespace pendular {
 /// when the force does work. Spheres carry no orientation: no rolling resistance is modelled.
 /// `balance` sizes the threads' ranges of spheres (it does not change the result).
 void leapfrog_step(ParticleStore& p, double dt, double damping, ThreadBalance& balance);
+
+/// The same, each thread first calling `before(first, last)` on the spheres [first, last) it
+/// is about to update, in the same parallel region (the step adds the sphere-wall forces so,
+/// without a serial pass or a region of their own). The ranges are disjoint.
+void leapfrog_step(ParticleStore& p, double dt, double damping, ThreadBalance& balance,
+                   const std::function<void(std::size_t, std::size_t)>& before);
 
 /// Critical time step (s) of the stiffest mass-spring pair: min over spheres of
 /// sqrt(m_i / (2 E r_i)), the sphere against a wall (Kn = 2 E R, the stiffest contact a

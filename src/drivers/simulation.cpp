@@ -16,7 +16,7 @@ void Simulation::refresh_neighbors() {
     neighbors.invalidate();
 }
 
-void Simulation::compute_forces() {
+void Simulation::compute_pair_forces() {
     neighbors.update(particles, walls, pairs, wall_contacts);
     if (extra_passes.empty() && sum_in_contact_pass) {
         contact->compute_summed(particles, pairs, dt);
@@ -25,6 +25,10 @@ void Simulation::compute_forces() {
         for (auto& pass : extra_passes) pass->compute(particles, pairs, dt);
         gather_pair_forces(particles, pairs, gather_balance_);
     }
+}
+
+void Simulation::compute_forces() {
+    compute_pair_forces();
     apply_wall_contacts(particles, walls, wall_contacts, contact->params());
 }
 
@@ -38,8 +42,16 @@ void Simulation::update_diagnostics() {
 }
 
 void Simulation::advance() {
-    compute_forces();
-    leapfrog_step(particles, dt, damping, integrate_balance_);
+    compute_pair_forces();
+    // The wall forces of each thread's spheres are added just before it updates them (the same
+    // sums as compute_forces(), without a serial pass); the walls' totals after.
+    wall_contacts.size_outputs();
+    const ContactParams& params = contact->params();
+    leapfrog_step(particles, dt, damping, integrate_balance_,
+                  [&](std::size_t first, std::size_t last) {
+                      add_wall_forces(particles, walls, wall_contacts, params, first, last);
+                  });
+    sum_wall_loads(walls, wall_contacts);
     move_walls();
     time += dt;
     ++step;

@@ -55,6 +55,8 @@ public:
     void refresh_loads();
 
 private:
+    /// Neighbours and the sphere-sphere forces (the passes and their sums), without the walls.
+    void compute_pair_forces();
     void move_walls();
     ThreadBalance gather_balance_, integrate_balance_; ///< threads' sphere ranges
 };

@@ -1,5 +1,6 @@
 // Results are bitwise identical for 1 and 2 OpenMP threads (each pair writes its own slot;
 // spheres gather their pairs in a fixed order).
+#include "contact/wall_contact.hpp"
 #include "drivers/experiment.hpp"
 #include "drivers/stages.hpp"
 
@@ -98,4 +99,31 @@ TEST(Threads, SameSeedSameNumbers) {
     const Simulation a = run_steps(2, 2000);
     const Simulation b = run_steps(2, 2000);
     EXPECT_TRUE(same_bits(a.particles.x, b.particles.x));
+}
+
+// A step adds each thread's sphere-wall forces just before it updates those spheres, then sums
+// the walls' totals: any split of the spheres into ranges gives the bits of one serial pass.
+TEST(Threads, WallForcesByRangesEqualOnePass) {
+    Simulation sim = run_steps(1, 8000); // radius growth has pressed spheres on the walls
+    const ContactParams& params = sim.contact->params();
+    ParticleStore p1 = sim.particles, p2 = sim.particles;
+    WallSet w1 = sim.walls, w2 = sim.walls;
+    WallContacts c1 = sim.wall_contacts, c2 = sim.wall_contacts;
+    apply_wall_contacts(p1, w1, c1, params);
+    c2.size_outputs();
+    const std::size_t n = p2.size();
+    // Ranges of 5 spheres, the last first: many boundaries, in no particular order.
+    for (std::size_t first = (n - 1) / 5 * 5;; first -= 5) {
+        add_wall_forces(p2, w2, c2, params, first, std::min(n, first + 5));
+        if (first == 0) break;
+    }
+    sum_wall_loads(w2, c2);
+    long touching = 0;
+    for (double o : c1.overlap) touching += o > 0.0;
+    EXPECT_GT(touching, 10) << "the sample must press on the walls";
+    EXPECT_TRUE(same_bits(p1.f, p2.f));
+    EXPECT_EQ(w1.force, w2.force);
+    EXPECT_EQ(w1.stiffness, w2.stiffness);
+    EXPECT_EQ(c1.force, c2.force);
+    omp_set_num_threads(omp_get_num_procs());
 }
