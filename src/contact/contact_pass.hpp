@@ -157,9 +157,9 @@ private:
     }
 
     /// The threads' ranges of blocks (block_split_[u]: thread u's first; u = nt: the number
-    /// of blocks) and of pairs (splits_). Keeps the current ranges, and with them the sphere
-    /// owners, while the balance's ranges stay within a few blocks of them and the pair table
-    /// is the same: working out the owners took as long as the straddling spheres' sums.
+    /// of blocks). Keeps the current ranges, and with them the sphere owners, while the
+    /// balance's ranges stay within a few blocks of them and the pair table is the same:
+    /// working out the owners took as long as the straddling spheres' sums.
     /// Returns true if the owners must be worked out again.
     bool plan_splits(const ContactTable& t, std::size_t n_spheres, std::size_t n_blocks, int nt) {
         const std::size_t m = std::size_t(nt) + 1;
@@ -173,11 +173,8 @@ private:
         }
         if (keep) return false;
         block_split_.resize(m);
-        splits_.resize(m);
-        for (int u = 0; u < nt + 1; ++u) {
+        for (int u = 0; u < nt + 1; ++u)
             block_split_[std::size_t(u)] = balance_.begin(n_blocks, u, nt);
-            splits_[std::size_t(u)] = std::min(t.size(), block_split_[std::size_t(u)] * block);
-        }
         owners_table_ = &t;
         owners_index_ = t.index_version;
         owners_pairs_ = t.size();
@@ -191,8 +188,13 @@ private:
         if (lo > hi) return no_pairs;
         // Threads' ranges are few and sorted, and lo mostly grows with s: a short scan.
         std::size_t u = 0;
-        while (splits_[u + 1] <= lo) ++u;
-        return hi < splits_[u + 1] && u < no_pairs ? std::uint16_t(u) : straddles;
+        while (first_pair_of(t, u + 1) <= lo) ++u;
+        return hi < first_pair_of(t, u + 1) && u < no_pairs ? std::uint16_t(u) : straddles;
+    }
+
+    /// First pair of thread u's range (u = nt: the number of pairs).
+    std::size_t first_pair_of(const ContactTable& t, std::size_t u) const {
+        return std::min(t.size(), block_split_[u] * block);
     }
 
     /// One block of 64 pairs: geometry, law, pair table; then either the pairs' loads stored
@@ -391,7 +393,6 @@ private:
     // compute_summed's scratch, kept between steps (no allocation per step).
     std::vector<std::uint16_t> owner_;               ///< per sphere: owning thread or `straddles`
     std::vector<std::vector<std::uint32_t>> shared_; ///< per thread: its straddling spheres
-    std::vector<std::size_t> splits_;                ///< first pair of each thread's range, then n
     std::vector<std::size_t> block_split_;           ///< first block of each thread's range, then n
     // What the owners were worked out for: table, its index_version, pairs and spheres.
     const ContactTable* owners_table_ = nullptr;

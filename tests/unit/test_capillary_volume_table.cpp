@@ -88,7 +88,6 @@ TEST(VolumeBridgeTable, InterpolationWithinMeasuredBound) {
         }
 }
 
-// Outside the covered range: an InputError that names the value and the range.
 // The cache returns the identical table with its bound; a damaged cache is rebuilt, not read.
 TEST(VolumeBridgeTable, CacheRoundTripAndDamagedCache) {
     const std::string dir =
@@ -112,6 +111,7 @@ TEST(VolumeBridgeTable, CacheRoundTripAndDamagedCache) {
     std::filesystem::remove_all(dir);
 }
 
+// Outside the covered range: an InputError that names the value and the range.
 TEST(VolumeBridgeTable, OutOfRangeIsAnErrorNamingTheRange) {
     const VolumeBridgeTable& t = small_table();
     try {
