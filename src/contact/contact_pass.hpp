@@ -17,6 +17,7 @@
 /// Storing the loads and reading them back was a fifth of a dry step on one thread.
 #include "contact/contact_force_pass.hpp"
 #include "core/plain_vec3.hpp"
+#include "core/simd_rows.hpp"
 #include "core/thread_balance.hpp"
 
 #include <algorithm>
@@ -312,16 +313,42 @@ private:
             g.pair_of[m] = static_cast<std::uint8_t>(k);
             m += g.touching[k];
         }
-        for (std::size_t q = 0; q < m; ++q) {
-            const std::size_t k = g.pair_of[q], c = begin + k, i = t.i[c], j = t.j[c];
+        std::size_t q = 0;
+#if defined(PENDULAR_SIMD_ROWS)
+        // Four lanes at a time: each sphere's or pair's 3-vector is one row, transposed.
+        for (; q + 4 <= m; q += 4) {
+            std::size_t c[4], i[4], j[4];
+            for (int u = 0; u < 4; ++u) {
+                c[u] = begin + g.pair_of[q + u];
+                i[u] = t.i[c[u]];
+                j[u] = t.j[c[u]];
+            }
+            const auto columns = [q](double(&out)[3][block], auto&& row) {
+                simd::store_columns(row(0), row(1), row(2), row(3), &out[0][q], &out[1][q],
+                                    &out[2][q]);
+            };
+            columns(l.v_rel, [&](int u) {
+                return _mm256_sub_pd(simd::load3(p.v[j[u]].data()), simd::load3(p.v[i[u]].data()));
+            });
+            columns(l.wi, [&](int u) { return simd::load3(p.w[i[u]].data()); });
+            columns(l.wj, [&](int u) { return simd::load3(p.w[j[u]].data()); });
+            columns(l.n_old, [&](int u) { return simd::load3(t.normal[c[u]].data()); });
+            columns(l.shear, [&](int u) { return simd::load3(t.shear[c[u]].data()); });
+        }
+#endif
+        for (; q < m; ++q) {
+            const std::size_t c = begin + g.pair_of[q], i = t.i[c], j = t.j[c];
             for (int a = 0; a < 3; ++a) {
-                l.n[a][q] = g.d[a][k];
                 l.v_rel[a][q] = p.v[j][a] - p.v[i][a];
                 l.wi[a][q] = p.w[i][a];
                 l.wj[a][q] = p.w[j][a];
                 l.n_old[a][q] = t.normal[c][a];
                 l.shear[a][q] = t.shear[c][a];
             }
+        }
+        for (q = 0; q < m; ++q) {
+            const std::size_t k = g.pair_of[q];
+            for (int a = 0; a < 3; ++a) l.n[a][q] = g.d[a][k];
             l.ri[q] = g.ri[k];
             l.rj[q] = g.rj[k];
             l.overlap[q] = -g.gap[k];

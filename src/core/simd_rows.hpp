@@ -1,0 +1,37 @@
+#pragma once
+/// Row-to-column moves for the contact pass's gathers: four 3-vectors (24-byte records, as
+/// Eigen's Vector3d in a std::vector) loaded as one 256-bit row each and transposed into
+/// three arrays of components, instead of twelve scalar loads and twelve scalar stores.
+/// Pure data movement: the values, and so the results, are those of the scalar copy.
+/// Compiled only where the target has AVX2 (`PENDULAR_SIMD_ROWS`); elsewhere the callers
+/// keep their scalar loops.
+#if defined(__AVX2__)
+#include <immintrin.h>
+#define PENDULAR_SIMD_ROWS 1
+
+namespace pendular::simd {
+
+/// x, y, z of the 3-vector at p in lanes 0-2 and zero in lane 3, reading nothing past p[2]
+/// (a masked load: the last sphere's record may end the allocation).
+inline __m256d load3(const double* p) {
+#if defined(__AVX512VL__)
+    return _mm256_maskz_loadu_pd(0x7, p);
+#else
+    return _mm256_maskload_pd(p, _mm256_setr_epi64x(-1, -1, -1, 0));
+#endif
+}
+
+/// Rows r0..r3 (x y z, lane 3 ignored) stored as columns: x[0..3], y[0..3], z[0..3].
+inline void store_columns(__m256d r0, __m256d r1, __m256d r2, __m256d r3, double* x, double* y,
+                          double* z) {
+    const __m256d t0 = _mm256_unpacklo_pd(r0, r1); // x0 x1 z0 z1
+    const __m256d t1 = _mm256_unpackhi_pd(r0, r1); // y0 y1 -  -
+    const __m256d t2 = _mm256_unpacklo_pd(r2, r3); // x2 x3 z2 z3
+    const __m256d t3 = _mm256_unpackhi_pd(r2, r3); // y2 y3 -  -
+    _mm256_storeu_pd(x, _mm256_permute2f128_pd(t0, t2, 0x20));
+    _mm256_storeu_pd(y, _mm256_permute2f128_pd(t1, t3, 0x20));
+    _mm256_storeu_pd(z, _mm256_permute2f128_pd(t0, t2, 0x31));
+}
+
+} // namespace pendular::simd
+#endif
