@@ -283,11 +283,25 @@ private:
 
     static void gather_positions(const ParticleStore& p, const ContactTable& t, std::size_t begin,
                                  std::size_t count, Geometry& g) {
-        for (std::size_t k = 0; k < count; ++k) {
+        std::size_t k = 0;
+#if defined(PENDULAR_SIMD_ROWS)
+        for (; k + 4 <= count; k += 4) {
+            const std::size_t c = begin + k;
+            const auto row = [&](std::size_t u) {
+                return _mm256_sub_pd(simd::load3(p.x[t.j[c + u]].data()),
+                                     simd::load3(p.x[t.i[c + u]].data()));
+            };
+            simd::store_columns(row(0), row(1), row(2), row(3), &g.d[0][k], &g.d[1][k],
+                                &g.d[2][k]);
+        }
+#endif
+        for (; k < count; ++k) {
             const std::size_t c = begin + k, i = t.i[c], j = t.j[c];
             for (int a = 0; a < 3; ++a) g.d[a][k] = p.x[j][a] - p.x[i][a];
-            g.ri[k] = p.radius[i];
-            g.rj[k] = p.radius[j];
+        }
+        for (k = 0; k < count; ++k) {
+            g.ri[k] = p.radius[t.i[begin + k]];
+            g.rj[k] = p.radius[t.j[begin + k]];
         }
     }
 
