@@ -9,7 +9,9 @@
 /// their inputs copied into block-local arrays, one per component, and the branch-free kernel
 /// runs on several of them at once (SIMD: 8 with AVX-512); a last loop writes the results back
 /// (reading the pair and sphere arrays in place in the kernel, strided or by vector gathers,
-/// was slower). Measurements and dead ends: docs/decisions/simd-contact-pass.md.
+/// was slower). With AVX2 the copies read each sphere's or pair's 3-vector as one 256-bit row
+/// and transpose four rows into the component arrays (core/simd_rows.hpp): a third of the
+/// loads, the same values. Measurements and dead ends: docs/decisions/simd-contact-pass.md.
 ///
 /// Two ways to hand the forces to the spheres: compute() stores each pair's load for the later
 /// passes and the gather; compute_summed(), for a step with no later pass (dry), adds them to
@@ -291,8 +293,7 @@ private:
                 return _mm256_sub_pd(simd::load3(p.x[t.j[c + u]].data()),
                                      simd::load3(p.x[t.i[c + u]].data()));
             };
-            simd::store_columns(row(0), row(1), row(2), row(3), &g.d[0][k], &g.d[1][k],
-                                &g.d[2][k]);
+            simd::store_columns(row(0), row(1), row(2), row(3), &g.d[0][k], &g.d[1][k], &g.d[2][k]);
         }
 #endif
         for (; k < count; ++k) {
