@@ -32,7 +32,9 @@
 namespace pendular {
 
 /// Contact pass for any law with
-/// `PlainVec3 eval(r1, r2, overlap, n, du, PlainVec3& shear)` returning the force on j, and
+/// `double elastic(r1, r2, overlap, du, PlainVec3& shear)` returning the normal force,
+/// `double slip_limit(fn)` and `static void slide(limit, s2, PlainVec3& shear)` (the steps of
+/// its `eval`, which returns fn n + shear), and
 /// `PlainVec3 force(r1, r2, overlap, n, shear)` giving the same force (bitwise) from the
 /// updated spring.
 template <class Law> class ContactPass final : public ContactForcePass {
@@ -142,6 +144,8 @@ private:
         double shear[3][block]; ///< shear spring, in and out
         double force[3][block]; ///< out: force on j
         double n_cross_f[3][block];
+        double fn[block], cap[block], s2[block]; ///< normal force, Coulomb cap, |spring|^2
+        std::uint8_t slide_of[block];            ///< lane of the k-th sliding pair
     };
 
     /// Where run_block adds the forces of the spheres that thread `me` owns (compute_summed).
@@ -371,6 +375,10 @@ private:
         return m;
     }
 
+    /// The law on the block's touching pairs, in three loops: the elastic step on every lane
+    /// (SIMD), the Coulomb slide on the sliding lanes only (its square root and division were
+    /// a tenth of the kernel, and in a packing near equilibrium few contacts slide), then the
+    /// forces (SIMD). The same operations as Law::eval, so the same bits.
     static void kernel(const Law& law_ref, double dt, std::size_t count, Lanes& l) {
         // Not `omp simd`: GCC 12 turns the loop's small structs into per-lane arrays under it
         // and then gives up. `ivdep` tells it that the lanes are independent (it cannot prove
@@ -396,8 +404,28 @@ private:
             const V vrel = V::lane(l.v_rel, k) - (l.rj[k] - 0.5 * overlap) * cross(wj, n) -
                            (l.ri[k] - 0.5 * overlap) * cross(wi, n);
             const V du = dt * (vrel - dot(vrel, n) * n);
-            const V f = law.eval(l.ri[k], l.rj[k], overlap, n, du, s);
+            const double fn = law.elastic(l.ri[k], l.rj[k], overlap, du, s);
+            const double cap = law.slip_limit(fn);
             s.to_lane(l.shear, k);
+            l.fn[k] = fn;
+            l.cap[k] = cap;
+            l.s2[k] = dot(s, s);
+        }
+        std::size_t sliding = 0;
+        for (std::size_t k = 0; k < count; ++k) {
+            l.slide_of[sliding] = static_cast<std::uint8_t>(k);
+            sliding += l.s2[k] > l.cap[k] * l.cap[k];
+        }
+        for (std::size_t q = 0; q < sliding; ++q) {
+            const std::size_t k = l.slide_of[q];
+            V s = V::lane(l.shear, k);
+            Law::slide(l.cap[k], l.s2[k], s);
+            s.to_lane(l.shear, k);
+        }
+#pragma GCC ivdep
+        for (std::size_t k = 0; k < count; ++k) {
+            const V n = V::lane(l.n, k);
+            const V f = l.fn[k] * n + V::lane(l.shear, k);
             f.to_lane(l.force, k);
             cross(n, f).to_lane(l.n_cross_f, k);
         }

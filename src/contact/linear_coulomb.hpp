@@ -26,18 +26,30 @@ struct LinearCoulomb {
     /// Contact force on sphere j (N) for an overlap > 0 (m) along the unit normal n (from i to j),
     /// with `du` the tangential relative displacement of j with respect to i during the step (m).
     /// `shear` (N) is the elastic shear force carried by the contact, updated in place
-    /// (dFt = -Kt dUt, then |Ft| <= tan(phi) Fn). Branch-free, so that the contact pass can
-    /// run it on several pairs at once (SIMD).
+    /// (dFt = -Kt dUt, then |Ft| <= tan(phi) Fn). The contact pass runs the same three steps
+    /// (elastic, slip_limit, slide) with the slide on the sliding pairs only.
     PlainVec3 eval(double r1, double r2, double overlap, PlainVec3 n, PlainVec3 du,
                    PlainVec3& shear) const {
-        const double k = kn(r1, r2);
-        const double fn = k * overlap;
-        shear = shear - (ratio * k) * du;
-        const double cap = tan_phi * fn;
+        const double fn = elastic(r1, r2, overlap, du, shear);
+        const double cap = slip_limit(fn);
         const double s2 = dot(shear, shear);
-        // Sliding: keep the Coulomb cap (a select: sliding and sticking contacts interleave).
-        shear = (s2 > cap * cap ? cap / std::sqrt(s2) : 1.0) * shear;
+        if (s2 > cap * cap) slide(cap, s2, shear);
         return fn * n + shear;
+    }
+
+    /// The elastic part of `eval`: adds the spring's increment -Kt du to `shear` and returns
+    /// the normal force Fn = Kn overlap (N). Branch-free, so that the contact pass can run it
+    /// on several pairs at once (SIMD).
+    double elastic(double r1, double r2, double overlap, PlainVec3 du, PlainVec3& shear) const {
+        const double k = kn(r1, r2);
+        shear = shear - (ratio * k) * du;
+        return k * overlap;
+    }
+    /// The largest shear force the contact carries (N): tan(phi) Fn.
+    double slip_limit(double fn) const { return tan_phi * fn; }
+    /// Sliding (|shear|^2 = s2 > limit^2): scales the spring back onto the Coulomb cone.
+    static void slide(double limit, double s2, PlainVec3& shear) {
+        shear = (limit / std::sqrt(s2)) * shear;
     }
 
     /// The force on j that `eval` returned, from what the step left in the pair table (overlap,
