@@ -55,10 +55,11 @@ public:
     }
 
     /// Sums in the pass: each thread adds the forces of its touching pairs straight into the
-    /// spheres whose pairs all lie in its own range of pairs, in pair order, as the gather
+    /// spheres whose first pair lies in its own range of pairs, in pair order, as the gather
     /// would. The few spheres whose pairs straddle two threads' ranges (about 4 % of 10 000 on
-    /// two threads) are summed after a barrier, in the same order, from the loads that their
-    /// pairs alone store. One thread or several: the same bits.
+    /// two threads) get the rest of their sum after a barrier, in the same order, from the
+    /// loads that their pairs in the later ranges alone store. One thread or several: the same
+    /// bits.
     void compute_summed(ParticleStore& p, ContactTable& t, double dt) override {
         const std::size_t n = p.size(), n_blocks = blocks(t);
         if (t.first_pair.size() != n || t.csr_offset.size() != n + 1)
@@ -87,8 +88,9 @@ public:
                 std::vector<std::uint32_t>& shared = shared_[std::size_t(th)];
                 shared.clear();
                 for (std::size_t s = s_first; s < s_last; ++s) {
-                    owner_[s] = owner(t, s);
-                    if (owner_[s] == straddles) shared.push_back(std::uint32_t(s));
+                    bool straddling = false;
+                    owner_[s] = owner(t, s, straddling);
+                    if (straddling) shared.push_back(std::uint32_t(s));
                 }
             }
 #pragma omp barrier
@@ -104,7 +106,10 @@ public:
                 const auto& list = shared_[std::size_t(u)];
                 const std::size_t k0 = list.size() * std::size_t(th) / std::size_t(nt);
                 const std::size_t k1 = list.size() * std::size_t(th + 1) / std::size_t(nt);
-                for (std::size_t k = k0; k < k1; ++k) sum_straddling(p, t, list[k]);
+                for (std::size_t k = k0; k < k1; ++k) {
+                    const std::uint32_t s = list[k];
+                    sum_straddling(p, t, s, first_pair_of(t, std::size_t(owner_[s]) + 1));
+                }
             }
         }
         balance_.update(used);
@@ -121,8 +126,8 @@ public:
 private:
     static constexpr std::size_t block = 64;
     using V = PlainVec3;
-    /// owner_ of a sphere whose pairs straddle two threads' ranges, and of one with no pair.
-    static constexpr std::uint16_t straddles = 0xFFFF, no_pairs = 0xFFFE;
+    /// owner_ of a sphere with no pair.
+    static constexpr std::uint16_t no_pairs = 0xFFFF;
 
     /// Geometry of every pair of a block, one array per component.
     struct Geometry {
@@ -189,14 +194,16 @@ private:
         return true;
     }
 
-    /// The thread whose range of pairs holds every pair of sphere s, or `straddles`.
-    std::uint16_t owner(const ContactTable& t, std::size_t s) const {
+    /// The thread whose range of pairs holds the first pair of sphere s (`no_pairs` if it has
+    /// none); `straddling` is set if its last pair lies in a later thread's range.
+    std::uint16_t owner(const ContactTable& t, std::size_t s, bool& straddling) const {
         const std::uint32_t lo = t.first_pair[s], hi = t.last_pair[s];
         if (lo > hi) return no_pairs;
         // Threads' ranges are few and sorted, and lo mostly grows with s: a short scan.
         std::size_t u = 0;
         while (first_pair_of(t, u + 1) <= lo) ++u;
-        return hi < first_pair_of(t, u + 1) && u < no_pairs ? std::uint16_t(u) : straddles;
+        straddling = hi >= first_pair_of(t, u + 1);
+        return std::uint16_t(u);
     }
 
     /// First pair of thread u's range (u = nt: the number of pairs).
@@ -222,8 +229,8 @@ private:
 
     /// The touching pairs' forces on the spheres `sums.me` owns, in pair order (that of the
     /// gather: each sphere's pairs ascending; a pair that does not touch adds nothing).
-    /// A pair with a straddling sphere (the other's owner is `me`: the pair lies in my range)
-    /// also stores its load, which sum_straddling() reads after the barrier.
+    /// A pair with a sphere that an earlier thread owns (the pair lies in my range: the sphere
+    /// straddles) stores its load instead, which sum_straddling() adds after the barrier.
     static void add_to_spheres(const Geometry& g, const Lanes& l, std::size_t begin,
                                std::size_t touching, ContactTable& t, const Sums& sums) {
         for (std::size_t q = 0; q < touching; ++q) {
@@ -268,14 +275,17 @@ private:
         return load;
     }
 
-    /// Force and torque of a straddling sphere s from the loads its touching pairs stored in
-    /// the pass: the same terms in the same order as add_to_spheres and the gather (a pair
-    /// that does not touch adds nothing, and its load is stale).
-    static void sum_straddling(ParticleStore& p, const ContactTable& t, std::size_t s) {
-        Vec3 f = Vec3::Zero(), tq = Vec3::Zero();
+    /// The rest of a straddling sphere s's force and torque: its owner added the terms of its
+    /// pairs below `later` (the next thread's first pair) in the pass; the terms of the pairs
+    /// from `later` on come from the loads they stored, added in the same order as
+    /// add_to_spheres and the gather (a pair that does not touch adds nothing, and its load
+    /// is stale).
+    static void sum_straddling(ParticleStore& p, const ContactTable& t, std::size_t s,
+                               std::size_t later) {
+        Vec3 f = p.f[s], tq = p.torque[s];
         for (std::uint32_t k = t.csr_offset[s]; k < t.csr_offset[s + 1]; ++k) {
             const std::uint32_t e = t.csr_contact[k], c = ContactTable::csr_pair(e);
-            if (!(t.gap[c] < 0.0)) continue;
+            if (c < later || !(t.gap[c] < 0.0)) continue;
             const PairLoad& l = t.load[c];
             if (ContactTable::csr_is_j(e))
                 f += l.force;
