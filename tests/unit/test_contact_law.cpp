@@ -116,3 +116,40 @@ TEST(ContactPass, NewtonThirdLaw) {
     EXPECT_LT(f.norm(), 1e-12 * scale);
     EXPECT_LT(m.norm(), 1e-12 * scale * 2e-4);
 }
+
+// The contact pass slides only the lanes whose spring passes the Coulomb cap (a list of those
+// lanes, then the forces of all): in a cluster whose contacts slide and stick side by side in
+// the same blocks, every spring ends on or inside the cap, and the sliding ones on it.
+TEST(ContactPass, SlidingAndStickingLanesSideBySide) {
+    ContactParams p;
+    p.friction_angle = 0.5;
+    auto sim = test::empty_simulation(p);
+    Rng rng(11);
+    for (int k = 0; k < 300; ++k)
+        sim.particles.add(Vec3(rng.uniform(0, 2e-4), rng.uniform(0, 2e-4), rng.uniform(0, 2e-4)),
+                          rng.uniform(1.5e-5, 3e-5));
+    for (std::size_t i = 0; i < sim.particles.size(); ++i) {
+        // Speeds over five decades: slow pairs stick, fast ones slide.
+        const double speed = std::pow(10.0, rng.uniform(-4.0, 1.0));
+        sim.particles.v[i] = speed * Vec3(rng.normal(), rng.normal(), rng.normal());
+    }
+    sim.dt = 1e-8;
+    sim.refresh_neighbors();
+    for (int s = 0; s < 3; ++s) sim.compute_forces();
+    const LinearCoulomb law(p);
+    const auto& t = sim.pairs;
+    int sliding = 0, sticking = 0;
+    for (std::size_t c = 0; c < t.size(); ++c) {
+        if (!(t.gap[c] < 0.0)) continue;
+        const double r1 = sim.particles.radius[t.i[c]], r2 = sim.particles.radius[t.j[c]];
+        const double cap = law.tan_phi * law.kn(r1, r2) * -t.gap[c];
+        const double s = t.shear[c].norm();
+        ASSERT_LE(s, cap * (1.0 + 1e-12)) << "pair " << c;
+        if (s >= cap * (1.0 - 1e-12))
+            ++sliding;
+        else
+            ++sticking;
+    }
+    EXPECT_GE(sliding, 20);
+    EXPECT_GE(sticking, 20);
+}
