@@ -89,15 +89,23 @@ TEST(ContactPass, ShearSpringObjectivityUnderRigidRotation) {
     EXPECT_NEAR(got.dot(sim.pairs.normal[0]), 0.0, 1e-12 * s0.norm());
 }
 
+// `count` spheres of radius 15-30 um at random in a 0.2 mm cube (overlapping: a dense
+// cluster of contacts).
+namespace {
+void add_random_cluster(Simulation& sim, Rng& rng, int count) {
+    for (int k = 0; k < count; ++k)
+        sim.particles.add(Vec3(rng.uniform(0, 2e-4), rng.uniform(0, 2e-4), rng.uniform(0, 2e-4)),
+                          rng.uniform(1.5e-5, 3e-5));
+}
+} // namespace
+
 // Pair forces are equal and opposite, and their moments balance: in a random dense cluster
 // the total force and the total moment about the origin vanish to round-off.
 TEST(ContactPass, NewtonThirdLaw) {
     ContactParams p;
     auto sim = test::empty_simulation(p);
     Rng rng(7);
-    for (int k = 0; k < 200; ++k)
-        sim.particles.add(Vec3(rng.uniform(0, 2e-4), rng.uniform(0, 2e-4), rng.uniform(0, 2e-4)),
-                          rng.uniform(1.5e-5, 3e-5));
+    add_random_cluster(sim, rng, 200);
     for (std::size_t i = 0; i < sim.particles.size(); ++i) {
         sim.particles.v[i] = Vec3(rng.normal(), rng.normal(), rng.normal()) * 1e-3;
         sim.particles.w[i] = Vec3(rng.normal(), rng.normal(), rng.normal()) * 10.0;
@@ -125,9 +133,7 @@ TEST(ContactPass, SlidingAndStickingLanesSideBySide) {
     p.friction_angle = 0.5;
     auto sim = test::empty_simulation(p);
     Rng rng(11);
-    for (int k = 0; k < 300; ++k)
-        sim.particles.add(Vec3(rng.uniform(0, 2e-4), rng.uniform(0, 2e-4), rng.uniform(0, 2e-4)),
-                          rng.uniform(1.5e-5, 3e-5));
+    add_random_cluster(sim, rng, 300);
     for (std::size_t i = 0; i < sim.particles.size(); ++i) {
         // Speeds over five decades: slow pairs stick, fast ones slide.
         const double speed = std::pow(10.0, rng.uniform(-4.0, 1.0));
