@@ -148,7 +148,7 @@ TEST(ContactPass, SlidingAndStickingLanesSideBySide) {
     for (std::size_t c = 0; c < t.size(); ++c) {
         if (!(t.gap[c] < 0.0)) continue;
         const double r1 = sim.particles.radius[t.i[c]], r2 = sim.particles.radius[t.j[c]];
-        const double cap = law.tan_phi * law.kn(r1, r2) * -t.gap[c];
+        const double cap = law.slip_limit(law.kn(r1, r2) * -t.gap[c]);
         const double s = t.shear[c].norm();
         ASSERT_LE(s, cap * (1.0 + 1e-12)) << "pair " << c;
         if (s >= cap * (1.0 - 1e-12))
