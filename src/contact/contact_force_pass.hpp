@@ -3,7 +3,22 @@
 #include "contact/contact_params.hpp"
 #include "neighbor/force_pass.hpp"
 
+#include <cstddef>
+#include <functional>
+
 namespace pendular {
+
+/// What a dry step runs in compute_summed()'s parallel region besides the pairs, so that the
+/// step forks its threads once (a fork and join cost as much as the displacement check here).
+struct SummedStepHooks {
+    /// Before any pair is touched, each thread counts the spheres of its range [first, last)
+    /// that require a rebuild of the lists; if any thread counts one, the pass stops there
+    /// (the sphere sums zeroed, nothing else written) and compute_summed() returns false.
+    std::function<std::size_t(std::size_t first, std::size_t last)> check;
+    /// Runs on every thread (`thread` of `threads`) once all the sums are complete: the
+    /// integration of the step.
+    std::function<void(int thread, int threads)> after;
+};
 
 /// A contact-force pass: also computes each pair's geometry (normal, gap) for later passes.
 class ContactForcePass : public ForcePass {
@@ -15,7 +30,12 @@ public:
     /// compute(), then each sphere's pair forces and torques summed into p.f and p.torque in
     /// the pass itself (the same sums as gather_pair_forces, to the bit), without storing the
     /// pairs' loads: for a step where no later pass adds to them. Leaves t.loads_current false.
-    virtual void compute_summed(ParticleStore& p, ContactTable& t, double dt) = 0;
+    void compute_summed(ParticleStore& p, ContactTable& t, double dt) {
+        compute_summed(p, t, dt, SummedStepHooks{});
+    }
+    /// The same with `hooks` run in its parallel region; false if hooks.check stopped it.
+    virtual bool compute_summed(ParticleStore& p, ContactTable& t, double dt,
+                                const SummedStepHooks& hooks) = 0;
     /// Stores every pair's load as compute() would have, from the pair table that
     /// compute_summed() left (normal, gap, shear spring); sets t.loads_current.
     virtual void refresh_loads(const ParticleStore& p, ContactTable& t) const = 0;

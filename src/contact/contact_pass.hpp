@@ -20,6 +20,7 @@
 #include "contact/contact_force_pass.hpp"
 #include "core/plain_vec3.hpp"
 #include "core/simd_rows.hpp"
+#include "core/spin_barrier.hpp"
 #include "core/thread_balance.hpp"
 
 #include <algorithm>
@@ -60,7 +61,9 @@ public:
     /// two threads) get the rest of their sum after a barrier, in the same order, from the
     /// loads that their pairs in the later ranges alone store. One thread or several: the same
     /// bits.
-    void compute_summed(ParticleStore& p, ContactTable& t, double dt) override {
+    using ContactForcePass::compute_summed;
+    bool compute_summed(ParticleStore& p, ContactTable& t, double dt,
+                        const SummedStepHooks& hooks) override {
         const std::size_t n = p.size(), n_blocks = blocks(t);
         if (t.first_pair.size() != n || t.csr_offset.size() != n + 1)
             throw std::logic_error("contact pass: the pair table is not indexed for these "
@@ -69,8 +72,10 @@ public:
         balance_.prepare(max_threads);
         owner_.resize(n);
         shared_.resize(std::size_t(max_threads));
+        beyond_.assign(std::size_t(max_threads), 0);
         bool new_owners = plan_splits(t, n, n_blocks, max_threads);
         int used = 1;
+        bool stopped = false;
 #pragma omp parallel
         {
             const int th = omp_get_thread_num(), nt = omp_get_num_threads();
@@ -82,6 +87,7 @@ public:
             }
             const std::size_t s_first = n * std::size_t(th) / std::size_t(nt);
             const std::size_t s_last = n * std::size_t(th + 1) / std::size_t(nt);
+            if (hooks.check) beyond_[std::size_t(th)] = hooks.check(s_first, s_last);
             std::fill(p.f[0].data() + 3 * s_first, p.f[0].data() + 3 * s_last, 0.0);
             std::fill(p.torque[0].data() + 3 * s_first, p.torque[0].data() + 3 * s_last, 0.0);
             if (new_owners) {
@@ -93,27 +99,40 @@ public:
                     if (straddling) shared.push_back(std::uint32_t(s));
                 }
             }
-#pragma omp barrier
-            const double start = omp_get_wtime();
-            const Sums sums{p.f.data(), p.torque.data(), owner_.data(), std::uint16_t(th)};
-            const std::size_t first = block_split_[std::size_t(th)];
-            const std::size_t last = block_split_[std::size_t(th) + 1];
-            for (std::size_t b = first; b < last; ++b) run_block(p, t, dt, b, &sums);
-            balance_.record(th, last - first, omp_get_wtime() - start);
-#pragma omp barrier
-            // The straddling spheres, shared out evenly (they gather near the first ranges).
-            for (int u = 0; u < nt; ++u) {
-                const auto& list = shared_[std::size_t(u)];
-                const std::size_t k0 = list.size() * std::size_t(th) / std::size_t(nt);
-                const std::size_t k1 = list.size() * std::size_t(th + 1) / std::size_t(nt);
-                for (std::size_t k = k0; k < k1; ++k) {
-                    const std::uint32_t s = list[k];
-                    sum_straddling(p, t, s, first_pair_of(t, std::size_t(owner_[s]) + 1));
+            barrier_.wait(nt);
+            std::size_t beyond = 0; // every thread adds the same counts: all stop or none
+            for (int u = 0; u < nt; ++u) beyond += beyond_[std::size_t(u)];
+            if (beyond > 0) {
+                if (th == 0) stopped = true;
+            } else {
+                const double start = omp_get_wtime();
+                const Sums sums{p.f.data(), p.torque.data(), owner_.data(), std::uint16_t(th)};
+                const std::size_t first = block_split_[std::size_t(th)];
+                const std::size_t last = block_split_[std::size_t(th) + 1];
+                for (std::size_t b = first; b < last; ++b) run_block(p, t, dt, b, &sums);
+                balance_.record(th, last - first, omp_get_wtime() - start);
+                barrier_.wait(nt);
+                // The straddling spheres, shared out evenly (they gather near the first
+                // ranges).
+                for (int u = 0; u < nt; ++u) {
+                    const auto& list = shared_[std::size_t(u)];
+                    const std::size_t k0 = list.size() * std::size_t(th) / std::size_t(nt);
+                    const std::size_t k1 = list.size() * std::size_t(th + 1) / std::size_t(nt);
+                    for (std::size_t k = k0; k < k1; ++k) {
+                        const std::uint32_t s = list[k];
+                        sum_straddling(p, t, s, first_pair_of(t, std::size_t(owner_[s]) + 1));
+                    }
+                }
+                if (hooks.after) {
+                    barrier_.wait(nt);
+                    hooks.after(th, nt);
                 }
             }
         }
+        if (stopped) return false;
         balance_.update(used);
         t.loads_current = false;
+        return true;
     }
 
     void refresh_loads(const ParticleStore& p, ContactTable& t) const override {
@@ -474,6 +493,8 @@ private:
     std::vector<std::uint16_t> owner_;               ///< per sphere: owning thread or `straddles`
     std::vector<std::vector<std::uint32_t>> shared_; ///< per thread: its straddling spheres
     std::vector<std::size_t> block_split_;           ///< first block of each thread's range, then n
+    SpinBarrier barrier_;                            ///< the region's barriers (see its doc)
+    std::vector<std::size_t> beyond_;                ///< per thread: hooks.check's count
     // What the owners were worked out for: table, its index_version, pairs and spheres.
     const ContactTable* owners_table_ = nullptr;
     std::uint64_t owners_index_ = 0;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <omp.h>
 
 namespace pendular {
 
@@ -55,16 +56,31 @@ void leapfrog_step(ParticleStore& p, double dt, double damping, ThreadBalance& b
 
 void leapfrog_step(ParticleStore& p, double dt, double damping, ThreadBalance& balance,
                    const std::function<void(std::size_t, std::size_t)>& before) {
+    if (p.size() == 0) return;
+    balance.prepare(omp_get_max_threads());
+    int used = 1;
+#pragma omp parallel
+    {
+        const int t = omp_get_thread_num(), nt = omp_get_num_threads();
+        if (t == 0) used = nt;
+        leapfrog_team(p, dt, damping, balance, t, nt, before);
+    }
+    balance.update(used);
+}
+
+void leapfrog_team(ParticleStore& p, double dt, double damping, ThreadBalance& balance, int thread,
+                   int threads, const std::function<void(std::size_t, std::size_t)>& before) {
     const std::size_t n = p.size();
     if (n == 0) return;
     const std::size_t n_blocks = (n + block - 1) / block;
-    balanced_for(balance, n_blocks, [&](std::size_t first_block, std::size_t last_block) {
-        if (before && first_block < last_block)
-            before(first_block * block, std::min(n, last_block * block));
-        integrate_blocks(first_block, last_block, n, dt, damping, p.x.data()->data(),
-                         p.v.data()->data(), p.w.data()->data(), p.f.data()->data(),
-                         p.torque.data()->data(), p.inv_mass.data(), p.inv_inertia.data());
-    });
+    balanced_range(
+        balance, n_blocks, thread, threads, [&](std::size_t first_block, std::size_t last_block) {
+            if (before && first_block < last_block)
+                before(first_block * block, std::min(n, last_block * block));
+            integrate_blocks(first_block, last_block, n, dt, damping, p.x.data()->data(),
+                             p.v.data()->data(), p.w.data()->data(), p.f.data()->data(),
+                             p.torque.data()->data(), p.inv_mass.data(), p.inv_inertia.data());
+        });
 }
 
 double critical_time_step(const ParticleStore& p, double young_modulus) {

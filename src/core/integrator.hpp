@@ -21,6 +21,11 @@ void leapfrog_step(ParticleStore& p, double dt, double damping, ThreadBalance& b
 void leapfrog_step(ParticleStore& p, double dt, double damping, ThreadBalance& balance,
                    const std::function<void(std::size_t, std::size_t)>& before);
 
+/// leapfrog_step's part for thread `thread` of `threads`, for a caller that runs the parallel
+/// region itself (balance.prepare() before it, balance.update(threads) after).
+void leapfrog_team(ParticleStore& p, double dt, double damping, ThreadBalance& balance, int thread,
+                   int threads, const std::function<void(std::size_t, std::size_t)>& before);
+
 /// Critical time step (s) of the stiffest mass-spring pair: min over spheres of
 /// sqrt(m_i / (2 E r_i)), the sphere against a wall (Kn = 2 E R, the stiffest contact a
 /// sphere can have), using the inertial (scaled) mass.

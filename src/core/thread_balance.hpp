@@ -38,6 +38,17 @@ private:
     std::vector<std::uint8_t> clamped_; ///< scratch of update
 };
 
+/// balanced_for's part for thread t of nt, inside a parallel region that the caller runs
+/// (balance.prepare() before it, balance.update(nt) after): body(begin, end) on the thread's
+/// range of [0, n), timed.
+template <class Body>
+void balanced_range(ThreadBalance& balance, std::size_t n, int t, int nt, Body&& body) {
+    const std::size_t first = balance.begin(n, t, nt), last = balance.begin(n, t + 1, nt);
+    const double start = omp_get_wtime();
+    body(first, last);
+    balance.record(t, last - first, omp_get_wtime() - start);
+}
+
 /// Runs body(begin, end) on every thread's range of [0, n), timing each thread to rebalance
 /// the ranges of the next call.
 template <class Body> void balanced_for(ThreadBalance& balance, std::size_t n, Body&& body) {
@@ -47,10 +58,7 @@ template <class Body> void balanced_for(ThreadBalance& balance, std::size_t n, B
     {
         const int t = omp_get_thread_num(), nt = omp_get_num_threads();
         if (t == 0) used = nt;
-        const std::size_t first = balance.begin(n, t, nt), last = balance.begin(n, t + 1, nt);
-        const double start = omp_get_wtime();
-        body(first, last);
-        balance.record(t, last - first, omp_get_wtime() - start);
+        balanced_range(balance, n, t, nt, body);
     }
     balance.update(used);
 }

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <omp.h>
 
 namespace pendular {
 
@@ -42,19 +43,52 @@ void Simulation::update_diagnostics() {
 }
 
 void Simulation::advance() {
-    compute_pair_forces();
     // The wall forces of each thread's spheres are added just before it updates them (the same
     // sums as compute_forces(), without a serial pass); the walls' totals after.
-    wall_contacts.size_outputs();
     const ContactParams& params = contact->params();
-    leapfrog_step(particles, dt, damping, integrate_balance_,
-                  [&](std::size_t first, std::size_t last) {
-                      add_wall_forces(particles, walls, wall_contacts, params, first, last);
-                  });
+    const auto add_walls = [&](std::size_t first, std::size_t last) {
+        add_wall_forces(particles, walls, wall_contacts, params, first, last);
+    };
+    if (extra_passes.empty() && sum_in_contact_pass) {
+        advance_dry(add_walls);
+    } else {
+        compute_pair_forces();
+        wall_contacts.size_outputs();
+        leapfrog_step(particles, dt, damping, integrate_balance_, add_walls);
+    }
     sum_wall_loads(walls, wall_contacts);
     move_walls();
     time += dt;
     ++step;
+}
+
+void Simulation::advance_dry(const std::function<void(std::size_t, std::size_t)>& add_walls) {
+    // One parallel region for the displacement check, the pairs with their sums and the
+    // integration: on a 2-core VM each fork and join cost 5-8 us of a 0.35 ms step.
+    int used = 1;
+    SummedStepHooks hooks;
+    hooks.after = [&](int thread, int threads) {
+        if (thread == 0) used = threads;
+        leapfrog_team(particles, dt, damping, integrate_balance_, thread, threads, add_walls);
+    };
+    // The same decisions as neighbors.update(): a rebuild when must_rebuild() holds, else the
+    // spheres' displacements counted in the region.
+    if (neighbors.must_rebuild(particles, walls))
+        neighbors.rebuild(particles, walls, pairs, wall_contacts);
+    else
+        hooks.check = [&](std::size_t first, std::size_t last) {
+            return neighbors.count_beyond(particles, first, last);
+        };
+    integrate_balance_.prepare(omp_get_max_threads());
+    wall_contacts.size_outputs();
+    if (!contact->compute_summed(particles, pairs, dt, hooks)) {
+        // A sphere moved beyond half the skin: rebuild, then the step without the check.
+        hooks.check = nullptr;
+        neighbors.rebuild(particles, walls, pairs, wall_contacts);
+        wall_contacts.size_outputs();
+        contact->compute_summed(particles, pairs, dt, hooks);
+    }
+    integrate_balance_.update(used);
 }
 
 void Simulation::move_walls() {

@@ -9,6 +9,7 @@
 #include "neighbor/neighbor_list.hpp"
 #include "neighbor/wall_contacts.hpp"
 
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -57,6 +58,9 @@ public:
 private:
     /// Neighbours and the sphere-sphere forces (the passes and their sums), without the walls.
     void compute_pair_forces();
+    /// advance()'s forces and integration for a dry step summed in the contact pass, in one
+    /// parallel region; `add_walls(first, last)` adds the wall forces of spheres [first, last).
+    void advance_dry(const std::function<void(std::size_t, std::size_t)>& add_walls);
     void move_walls();
     ThreadBalance gather_balance_, integrate_balance_; ///< threads' sphere ranges
 };

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <omp.h>
 
 namespace pendular {
 
@@ -25,26 +26,42 @@ void NeighborList::load(ArchiveReader& a) {
     a.get(wall_build_);
 }
 
-bool NeighborList::needs_rebuild(const ParticleStore& p, const WallSet& walls) const {
+bool NeighborList::must_rebuild(const ParticleStore& p, const WallSet& walls) const {
     if (!valid_ || x_build_.size() != p.size()) return true;
     const double half = 0.5 * skin_;
     for (int k = 0; k < WallSet::count; ++k)
         if (std::abs(walls.position[k] - wall_build_[k]) > half) return true;
-    const std::size_t n = p.size();
-    if (n == 0) return false;
+    return false;
+}
+
+std::size_t NeighborList::count_beyond(const ParticleStore& p, std::size_t first,
+                                       std::size_t last) const {
     // Counts the spheres beyond the limit (an integer sum, which vectorises; a max does not
     // without -ffinite-math-only); raw pointers for the same reason.
+    const double half = 0.5 * skin_;
     const double* __restrict x = p.x.data()->data();
     const double* __restrict x0 = x_build_.data()->data();
     const double* __restrict r = p.radius.data();
     const double* __restrict r0 = r_build_.data();
     std::size_t beyond = 0;
-#pragma omp parallel for reduction(+ : beyond) schedule(static)
-    for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t i = first; i < last; ++i) {
         const double dx = x[3 * i] - x0[3 * i], dy = x[3 * i + 1] - x0[3 * i + 1],
                      dz = x[3 * i + 2] - x0[3 * i + 2];
         const double moved = std::sqrt(dx * dx + dy * dy + dz * dz) + std::max(0.0, r[i] - r0[i]);
         beyond += moved > half ? 1 : 0;
+    }
+    return beyond;
+}
+
+bool NeighborList::needs_rebuild(const ParticleStore& p, const WallSet& walls) const {
+    if (must_rebuild(p, walls)) return true;
+    const std::size_t n = p.size();
+    std::size_t beyond = 0;
+#pragma omp parallel reduction(+ : beyond)
+    {
+        const std::size_t t = std::size_t(omp_get_thread_num());
+        const std::size_t nt = std::size_t(omp_get_num_threads());
+        beyond += count_beyond(p, n * t / nt, n * (t + 1) / nt);
     }
     return beyond > 0;
 }

@@ -23,8 +23,16 @@ public:
     /// interacts (the capillary rupture gap; 0 for dry contacts).
     void set_range(double range) { range_ = range; }
     double range() const { return range_; }
-    /// True when the displacement criterion requires a rebuild.
+    /// True when the displacement criterion requires a rebuild: must_rebuild(), or some
+    /// sphere beyond count_beyond()'s limit.
     bool needs_rebuild(const ParticleStore& p, const WallSet& walls) const;
+    /// True when a rebuild is due whatever the spheres did: no valid lists, another number of
+    /// spheres, or a wall moved by more than half the skin since the last build (serial, cheap).
+    bool must_rebuild(const ParticleStore& p, const WallSet& walls) const;
+    /// Number of spheres of [first, last) that moved plus grew by more than half the skin
+    /// since the last build. Meaningful only when must_rebuild() is false; no parallel region
+    /// of its own (each thread of the caller's region counts its range).
+    std::size_t count_beyond(const ParticleStore& p, std::size_t first, std::size_t last) const;
     /// Rebuilds the candidate lists, merging the pair history.
     void rebuild(const ParticleStore& p, const WallSet& walls, ContactTable& table,
                  WallContacts& wall_contacts);
