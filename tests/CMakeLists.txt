@@ -29,6 +29,8 @@ endfunction()
 # ---- core / io ----
 pendular_test(test_parameters unit LIBS pendular_io SOURCES unit/test_parameters.cpp)
 pendular_test(test_thread_balance unit LIBS pendular_core SOURCES unit/test_thread_balance.cpp)
+pendular_test(test_spin_barrier unit PROCESSORS 2 LIBS pendular_core
+              SOURCES unit/test_spin_barrier.cpp)
 pendular_test(test_simd_rows unit LIBS pendular_core SOURCES unit/test_simd_rows.cpp)
 pendular_test(test_strain_rate_control unit LIBS pendular_drivers SOURCES unit/test_strain_rate_control.cpp)
 

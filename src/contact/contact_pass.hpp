@@ -60,7 +60,9 @@ public:
     /// would. The few spheres whose pairs straddle two threads' ranges (about 4 % of 10 000 on
     /// two threads) get the rest of their sum after a barrier, in the same order, from the
     /// loads that their pairs in the later ranges alone store. One thread or several: the same
-    /// bits.
+    /// bits. The region also runs the step's hooks: each thread's displacement count before
+    /// the pairs (with the zeroing of its sums), the integration after a barrier once every
+    /// sum is complete.
     using ContactForcePass::compute_summed;
     bool compute_summed(ParticleStore& p, ContactTable& t, double dt,
                         const SummedStepHooks& hooks) override {

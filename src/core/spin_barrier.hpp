@@ -5,8 +5,9 @@
 /// a dry step waits at three of them. Memory effects are those of a barrier: every write a
 /// thread made before wait() is visible to every thread after it.
 ///
-/// After a few thousand spins a waiting thread yields its core, so that a team with more
-/// threads than free cores still makes progress (as libgomp's spin-then-sleep does).
+/// After about 80 us of spinning a waiting thread yields its core (a step waits far less at
+/// its barriers), so that a team with more threads than free cores still makes progress (as
+/// libgomp's spin-then-sleep does).
 #include <atomic>
 #include <thread>
 #if defined(__x86_64__) || defined(__i386__)
@@ -41,7 +42,7 @@ public:
     }
 
 private:
-    static constexpr unsigned spins_before_yield = 1u << 14;
+    static constexpr unsigned spins_before_yield = 1u << 12; // ~80 us of `pause` here
     alignas(64) std::atomic<unsigned> arrived_{0};
     alignas(64) std::atomic<unsigned> generation_{0};
 };

@@ -75,6 +75,9 @@ TEST(Threads, SumInContactPassEqualsGather) {
     for (int threads : {1, 2}) {
         Simulation a = run_steps(threads, 3000, DemConfig{}.verlet_skin, true);
         const Simulation b = run_steps(threads, 3000, DemConfig{}.verlet_skin, false);
+        // The summed step counts the displacements in its own region: the same rebuilds.
+        EXPECT_GT(b.neighbors.rebuilds(), 3) << "the growth must exercise rebuilds";
+        EXPECT_EQ(a.neighbors.rebuilds(), b.neighbors.rebuilds()) << threads << " threads";
         EXPECT_FALSE(a.pairs.loads_current);
         EXPECT_THROW(a.pairs.contact_force(0), std::logic_error);
         a.update_diagnostics();

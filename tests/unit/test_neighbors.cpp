@@ -110,3 +110,34 @@ TEST(SortSpatially, LongestAxisSlowestKeepsPairsClose) {
     for (std::size_t c = 0; c < pi.size(); ++c) widest = std::max(widest, pj[c] - pi[c]);
     EXPECT_LT(widest, p.size() / 6);
 }
+
+// A dry step counts the spheres beyond half the skin inside its own parallel region, then
+// rebuilds and runs the pass again: a sphere moved between two steps by code outside the
+// engine (here: into contact with another) is caught at the next step, and the new contact
+// pushes at once. The counts over any split of the spheres add up to the serial one.
+TEST(NeighborList, StepCatchesASphereMovedBetweenSteps) {
+    auto sim = test::empty_simulation();
+    const double r = 1e-4;
+    sim.particles.add(Vec3(0.0, 0.0, 0.0), r);
+    sim.particles.add(Vec3(2.0 * r + 3e-5, 0.0, 0.0), r); // 30 skins apart: not a pair
+    sim.dt = 1e-8;
+    sim.refresh_neighbors();
+    for (int s = 0; s < 5; ++s) sim.advance();
+    ASSERT_EQ(sim.pairs.size(), 0u);
+    const long rebuilds = sim.neighbors.rebuilds();
+
+    sim.particles.x[1].x() = 2.0 * r - 1e-6; // overlap 1 um
+    EXPECT_FALSE(sim.neighbors.must_rebuild(sim.particles, sim.walls));
+    EXPECT_EQ(sim.neighbors.count_beyond(sim.particles, 0, 2), 1u);
+    EXPECT_EQ(sim.neighbors.count_beyond(sim.particles, 0, 1) +
+                  sim.neighbors.count_beyond(sim.particles, 1, 2),
+              1u);
+    EXPECT_TRUE(sim.neighbors.needs_rebuild(sim.particles, sim.walls));
+    sim.advance();
+    EXPECT_EQ(sim.neighbors.rebuilds(), rebuilds + 1);
+    ASSERT_EQ(sim.pairs.size(), 1u);
+    EXPECT_LT(sim.pairs.gap[0], 0.0);
+    EXPECT_GT(sim.particles.f[1].x(), 0.0) << "the new contact must push sphere 1 away";
+    EXPECT_LT(sim.particles.f[0].x(), 0.0);
+    EXPECT_GT(sim.particles.v[1].x(), 0.0);
+}
