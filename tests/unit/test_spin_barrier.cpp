@@ -1,9 +1,12 @@
 // SpinBarrier: no thread passes before all have arrived, and what each wrote before the
-// barrier is what the others read after it, phase after phase, with more threads than cores.
+// barrier is what the others read after it, phase after phase, with more threads than cores
+// and with threads that sleep while one arrives late.
 #include "core/spin_barrier.hpp"
 
+#include <chrono>
 #include <gtest/gtest.h>
 #include <omp.h>
+#include <thread>
 #include <vector>
 
 using namespace pendular;
@@ -19,6 +22,10 @@ TEST(SpinBarrier, NoThreadPassesEarlyAndWritesAreSeen) {
             const int th = omp_get_thread_num(), nt = omp_get_num_threads();
             if (th == 0) team = nt;
             for (long phase = 0; phase < phases; ++phase) {
+                // Now and then one thread arrives 2 ms late: the others outlast their spins and
+                // sleep, and must be woken.
+                if (phase % 300 == 7 && th == int(phase % nt))
+                    std::this_thread::sleep_for(std::chrono::milliseconds(2));
                 slot[std::size_t(th)] = phase; // plain writes: the barrier orders them
                 barrier.wait(nt);
                 for (int u = 0; u < nt; ++u) mismatches += slot[std::size_t(u)] != phase;
