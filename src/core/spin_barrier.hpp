@@ -6,11 +6,11 @@
 /// thread made before wait() is visible to every thread after it.
 ///
 /// A waiting thread spins for about 80 us (a step waits far less at its barriers), then sleeps
-/// until released (a futex). A team with more threads than the
-/// process has cores sleeps after a few spins instead, as libgomp throttles its own spinning
-/// then: a waiting thread would otherwise burn the time slice of the one it waits for (3
-/// threads on 2 cores, 10 000 spheres: 1.59 ms per step spinning 80 us then yielding, 0.56 ms
-/// so, 0.75 ms with libgomp's barriers). OMP_WAIT_POLICY=passive makes it sleep at once.
+/// until released (a futex). A team with more threads than the process has cores sleeps after
+/// a few spins instead, as libgomp throttles its own spinning then: a waiting thread would
+/// otherwise burn the time slice of the one it waits for (3 threads on 2 cores, 10 000 spheres:
+/// 1.59 ms per step spinning 80 us then yielding, 0.56 ms sleeping, 0.75 ms with libgomp's
+/// barriers). OMP_WAIT_POLICY=passive makes it sleep at once.
 #include <omp.h>
 
 #include <algorithm>

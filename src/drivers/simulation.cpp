@@ -19,7 +19,7 @@ void Simulation::refresh_neighbors() {
 
 void Simulation::compute_pair_forces() {
     neighbors.update(particles, walls, pairs, wall_contacts);
-    if (extra_passes.empty() && sum_in_contact_pass) {
+    if (sums_in_contact_pass()) {
         contact->compute_summed(particles, pairs, dt);
     } else {
         contact->compute(particles, pairs, dt);
@@ -49,7 +49,7 @@ void Simulation::advance() {
     const auto add_walls = [&](std::size_t first, std::size_t last) {
         add_wall_forces(particles, walls, wall_contacts, params, first, last);
     };
-    if (extra_passes.empty() && sum_in_contact_pass) {
+    if (sums_in_contact_pass()) {
         advance_dry(add_walls);
     } else {
         compute_pair_forces();

@@ -56,6 +56,9 @@ public:
     void refresh_loads();
 
 private:
+    /// Whether the contact pass sums the sphere forces itself (a dry step, see
+    /// sum_in_contact_pass).
+    bool sums_in_contact_pass() const { return extra_passes.empty() && sum_in_contact_pass; }
     /// Neighbours and the sphere-sphere forces (the passes and their sums), without the walls.
     void compute_pair_forces();
     /// advance()'s forces and integration for a dry step summed in the contact pass, in one
