@@ -77,12 +77,13 @@ template <class T> double bytes(const std::vector<T>& v) {
 }
 
 // Memory held by the per-sphere and the per-pair arrays (capacities, so reserve slack
-// counts), per sphere and per pair.
+// counts), per sphere and per pair; the contact pass's sums and thread plan count per sphere.
 void memory_counters(const Simulation& sim, benchmark::State& state) {
     const auto& p = sim.particles;
     const double sphere = bytes(p.x) + bytes(p.v) + bytes(p.w) + bytes(p.f) + bytes(p.torque) +
                           bytes(p.radius) + bytes(p.mass) + bytes(p.inv_mass) +
-                          bytes(p.inv_inertia) + bytes(sim.pairs.csr_offset);
+                          bytes(p.inv_inertia) + bytes(sim.pairs.csr_offset) +
+                          double(sim.contact->scratch_bytes());
     const auto& t = sim.pairs;
     const double pair = bytes(t.i) + bytes(t.j) + bytes(t.normal) + bytes(t.gap) + bytes(t.shear) +
                         bytes(t.bridge) + bytes(t.bridge_volume) + bytes(t.rupture_gap) +

@@ -13,10 +13,12 @@ namespace pendular {
 struct SummedStepHooks {
     /// Before any pair is touched, each thread counts the spheres of its range [first, last)
     /// that require a rebuild of the lists; if any thread counts one, the pass stops there
-    /// (the sphere sums zeroed, nothing else written) and compute_summed() returns false.
+    /// (nothing written but the pass's own sums, zeroed) and compute_summed() returns false.
     std::function<std::size_t(std::size_t first, std::size_t last)> check;
     /// Runs on every thread (`thread` of `threads`) once all the sums are complete: the
-    /// integration of the step.
+    /// integration of the step. The sums are still the pass's own: between them, the threads
+    /// must call publish_sums() on every sphere (each on the spheres it is about to update,
+    /// while its lines are hot). Without `after`, the pass publishes them itself.
     std::function<void(int thread, int threads)> after;
 };
 
@@ -36,6 +38,11 @@ public:
     /// The same with `hooks` run in its parallel region; false if hooks.check stopped it.
     virtual bool compute_summed(ParticleStore& p, ContactTable& t, double dt,
                                 const SummedStepHooks& hooks) = 0;
+    /// Writes the sums of compute_summed() for spheres [first, last) into p.f and p.torque
+    /// (see SummedStepHooks::after). Threads may publish disjoint ranges at once.
+    virtual void publish_sums(ParticleStore& p, std::size_t first, std::size_t last) const = 0;
+    /// Memory the pass keeps between steps for its sums and thread plan (bytes).
+    virtual std::size_t scratch_bytes() const = 0;
     /// Stores every pair's load as compute() would have, from the pair table that
     /// compute_summed() left (normal, gap, shear spring); sets t.loads_current.
     virtual void refresh_loads(const ParticleStore& p, ContactTable& t) const = 0;

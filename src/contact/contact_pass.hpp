@@ -73,6 +73,7 @@ public:
         const int max_threads = omp_get_max_threads();
         balance_.prepare(max_threads);
         owner_.resize(n);
+        acc_.resize(n);
         shared_.resize(std::size_t(max_threads));
         beyond_.assign(std::size_t(max_threads), 0);
         bool new_owners = plan_splits(t, n, n_blocks, max_threads);
@@ -90,8 +91,7 @@ public:
             const std::size_t s_first = n * std::size_t(th) / std::size_t(nt);
             const std::size_t s_last = n * std::size_t(th + 1) / std::size_t(nt);
             if (hooks.check) beyond_[std::size_t(th)] = hooks.check(s_first, s_last);
-            std::fill(p.f[0].data() + 3 * s_first, p.f[0].data() + 3 * s_last, 0.0);
-            std::fill(p.torque[0].data() + 3 * s_first, p.torque[0].data() + 3 * s_last, 0.0);
+            std::fill(acc_.data() + s_first, acc_.data() + s_last, SphereSum{});
             if (new_owners) {
                 std::vector<std::uint32_t>& shared = shared_[std::size_t(th)];
                 shared.clear();
@@ -108,7 +108,7 @@ public:
                 if (th == 0) stopped = true;
             } else {
                 const double start = omp_get_wtime();
-                const Sums sums{p.f.data(), p.torque.data(), owner_.data(), std::uint16_t(th)};
+                const Sums sums{acc_.data(), owner_.data(), std::uint16_t(th)};
                 const std::size_t first = block_split_[std::size_t(th)];
                 const std::size_t last = block_split_[std::size_t(th) + 1];
                 for (std::size_t b = first; b < last; ++b) run_block(p, t, dt, b, &sums);
@@ -125,16 +125,32 @@ public:
                         sum_straddling(p, t, s, first_pair_of(t, std::size_t(owner_[s]) + 1));
                     }
                 }
-                if (hooks.after) {
-                    barrier_.wait(nt);
-                    hooks.after(th, nt);
-                }
+                barrier_.wait(nt);
+                if (hooks.after)
+                    hooks.after(th, nt); // publishes the sums of the spheres it updates
+                else
+                    publish_sums(p, s_first, s_last);
             }
         }
         if (stopped) return false;
         balance_.update(used);
         t.loads_current = false;
         return true;
+    }
+
+    void publish_sums(ParticleStore& p, std::size_t first, std::size_t last) const override {
+        for (std::size_t s = first; s < last; ++s) {
+            const SphereSum& a = acc_[s];
+            p.f[s] = Vec3(a.f[0], a.f[1], a.f[2]);
+            p.torque[s] = Vec3(a.t[0], a.t[1], a.t[2]);
+        }
+    }
+
+    std::size_t scratch_bytes() const override {
+        std::size_t shared = 0;
+        for (const auto& list : shared_) shared += list.capacity() * sizeof(std::uint32_t);
+        return acc_.capacity() * sizeof(SphereSum) + owner_.capacity() * sizeof(std::uint16_t) +
+               shared;
     }
 
     void refresh_loads(const ParticleStore& p, ContactTable& t) const override {
@@ -170,14 +186,21 @@ private:
         double shear[3][block]; ///< shear spring, in and out
         double force[3][block]; ///< out: force on j
         double n_cross_f[3][block];
+        double tqi[3][block], tqj[3][block]; ///< out (summed pass): the torques on i and j
         double fn[block], cap[block], s2[block]; ///< normal force, Coulomb cap, |spring|^2
         std::uint8_t slide_of[block];            ///< lane of the k-th sliding pair
     };
 
+    /// A sphere's force and torque while the summed pass adds them up: one aligned cache line,
+    /// each 3-vector a 256-bit row (lane 3 stays zero), so that adding a pair's force or torque
+    /// is one load, one add and one store instead of three each.
+    struct alignas(64) SphereSum {
+        double f[4] = {0, 0, 0, 0};
+        double t[4] = {0, 0, 0, 0};
+    };
     /// Where run_block adds the forces of the spheres that thread `me` owns (compute_summed).
     struct Sums {
-        Vec3* f;
-        Vec3* torque;
+        SphereSum* acc;
         const std::uint16_t* owner;
         std::uint16_t me;
     };
@@ -243,7 +266,10 @@ private:
         gather_positions(p, t, begin, count, g);
         geometry_kernel(count, g);
         const std::size_t touching = gather_touching(p, t, begin, count, g, l);
-        kernel(law_, dt, touching, l);
+        if (sums)
+            kernel<true>(law_, dt, touching, l);
+        else
+            kernel<false>(law_, dt, touching, l);
         scatter(g, l, begin, count, touching, t, sums == nullptr);
         if (sums) add_to_spheres(g, l, begin, touching, t, *sums);
     }
@@ -254,32 +280,60 @@ private:
     /// straddles) stores its load instead, which sum_straddling() adds after the barrier.
     static void add_to_spheres(const Geometry& g, const Lanes& l, std::size_t begin,
                                std::size_t touching, ContactTable& t, const Sums& sums) {
-        for (std::size_t q = 0; q < touching; ++q) {
-            const std::size_t c = begin + g.pair_of[q], i = t.i[c], j = t.j[c];
-            const double half_overlap = 0.5 * l.overlap[q];
-            if (sums.owner[i] != sums.me || sums.owner[j] != sums.me) {
-                PairLoad& load = t.load[c];
-                for (int a = 0; a < 3; ++a) {
-                    load.force[a] = l.force[a][q];
-                    load.n_cross_f[a] = l.n_cross_f[a][q];
+        std::size_t q = 0;
+#if defined(PENDULAR_SIMD_ROWS)
+        // Four lanes at a time: the force and both torques transposed into rows, added to the
+        // spheres' rows (the same additions and subtractions, component by component).
+        const auto add = [](double* sum, __m256d term) {
+            _mm256_store_pd(sum, _mm256_add_pd(_mm256_load_pd(sum), term));
+        };
+        const auto sub = [](double* sum, __m256d term) {
+            _mm256_store_pd(sum, _mm256_sub_pd(_mm256_load_pd(sum), term));
+        };
+        for (; q + 4 <= touching; q += 4) {
+            __m256d F[4], Ti[4], Tj[4];
+            simd::load_rows(&l.force[0][q], &l.force[1][q], &l.force[2][q], F);
+            simd::load_rows(&l.tqi[0][q], &l.tqi[1][q], &l.tqi[2][q], Ti);
+            simd::load_rows(&l.tqj[0][q], &l.tqj[1][q], &l.tqj[2][q], Tj);
+            for (int u = 0; u < 4; ++u) {
+                const std::size_t c = begin + g.pair_of[q + u], i = t.i[c], j = t.j[c];
+                const bool own_i = sums.owner[i] == sums.me, own_j = sums.owner[j] == sums.me;
+                if (!own_i || !own_j) store_load(l, q + u, t.load[c]);
+                if (own_i) {
+                    sub(sums.acc[i].f, F[u]);
+                    sub(sums.acc[i].t, Ti[u]);
                 }
-                load.half_overlap = half_overlap;
-            }
-            if (sums.owner[i] == sums.me) {
-                const double arm = l.ri[q] - half_overlap;
-                for (int a = 0; a < 3; ++a) {
-                    sums.f[i][a] -= l.force[a][q];
-                    sums.torque[i][a] -= arm * l.n_cross_f[a][q];
-                }
-            }
-            if (sums.owner[j] == sums.me) {
-                const double arm = l.rj[q] - half_overlap;
-                for (int a = 0; a < 3; ++a) {
-                    sums.f[j][a] += l.force[a][q];
-                    sums.torque[j][a] -= arm * l.n_cross_f[a][q];
+                if (own_j) {
+                    add(sums.acc[j].f, F[u]);
+                    sub(sums.acc[j].t, Tj[u]);
                 }
             }
         }
+#endif
+        for (; q < touching; ++q) {
+            const std::size_t c = begin + g.pair_of[q], i = t.i[c], j = t.j[c];
+            const bool own_i = sums.owner[i] == sums.me, own_j = sums.owner[j] == sums.me;
+            if (!own_i || !own_j) store_load(l, q, t.load[c]);
+            for (int a = 0; a < 3; ++a) {
+                if (own_i) {
+                    sums.acc[i].f[a] -= l.force[a][q];
+                    sums.acc[i].t[a] -= l.tqi[a][q];
+                }
+                if (own_j) {
+                    sums.acc[j].f[a] += l.force[a][q];
+                    sums.acc[j].t[a] -= l.tqj[a][q];
+                }
+            }
+        }
+    }
+
+    /// Lane q's load into its pair's record (as scatter() stores it).
+    static void store_load(const Lanes& l, std::size_t q, PairLoad& load) {
+        for (int a = 0; a < 3; ++a) {
+            load.force[a] = l.force[a][q];
+            load.n_cross_f[a] = l.n_cross_f[a][q];
+        }
+        load.half_overlap = 0.5 * l.overlap[q];
     }
 
     /// The load the kernel gave pair c (scatter's), from the pair table after the pass.
@@ -301,9 +355,10 @@ private:
     /// from `later` on come from the loads they stored, added in the same order as
     /// add_to_spheres and the gather (a pair that does not touch adds nothing, and its load
     /// is stale).
-    static void sum_straddling(ParticleStore& p, const ContactTable& t, std::size_t s,
-                               std::size_t later) {
-        Vec3 f = p.f[s], tq = p.torque[s];
+    void sum_straddling(const ParticleStore& p, const ContactTable& t, std::size_t s,
+                        std::size_t later) {
+        SphereSum& acc = acc_[s];
+        Vec3 f(acc.f[0], acc.f[1], acc.f[2]), tq(acc.t[0], acc.t[1], acc.t[2]);
         for (std::uint32_t k = t.csr_offset[s]; k < t.csr_offset[s + 1]; ++k) {
             const std::uint32_t e = t.csr_contact[k], c = ContactTable::csr_pair(e);
             if (c < later || !(t.gap[c] < 0.0)) continue;
@@ -314,8 +369,10 @@ private:
                 f -= l.force;
             tq -= (p.radius[s] - l.half_overlap) * l.n_cross_f;
         }
-        p.f[s] = f;
-        p.torque[s] = tq;
+        for (int a = 0; a < 3; ++a) {
+            acc.f[a] = f[a];
+            acc.t[a] = tq[a];
+        }
     }
 
     static void gather_positions(const ParticleStore& p, const ContactTable& t, std::size_t begin,
@@ -410,7 +467,7 @@ private:
     /// (SIMD), the Coulomb slide on the sliding lanes only (its square root and division were
     /// a tenth of the kernel, and in a packing near equilibrium few contacts slide), then the
     /// forces (SIMD). The same operations as Law::eval, so the same bits.
-    static void kernel(const Law& law_ref, double dt, std::size_t count, Lanes& l) {
+    template <bool torques> static void kernel(const Law& law_ref, double dt, std::size_t count, Lanes& l) {
         // Not `omp simd`: GCC 12 turns the loop's small structs into per-lane arrays under it
         // and then gives up. `ivdep` tells it that the lanes are independent (it cannot prove
         // that the law's parameters are not among the outputs).
@@ -458,7 +515,13 @@ private:
             const V n = V::lane(l.n, k);
             const V f = l.fn[k] * n + V::lane(l.shear, k);
             f.to_lane(l.force, k);
-            cross(n, f).to_lane(l.n_cross_f, k);
+            const V nf = cross(n, f);
+            nf.to_lane(l.n_cross_f, k);
+            if constexpr (torques) { // -arm (n x f), arm = radius - overlap / 2, as the gather
+                const double half_overlap = 0.5 * l.overlap[k];
+                ((l.ri[k] - half_overlap) * nf).to_lane(l.tqi, k);
+                ((l.rj[k] - half_overlap) * nf).to_lane(l.tqj, k);
+            }
         }
     }
 
@@ -492,6 +555,7 @@ private:
     Law law_;
     ThreadBalance balance_; ///< per-thread ranges of blocks (results do not depend on them)
     // compute_summed's scratch, kept between steps (no allocation per step).
+    std::vector<SphereSum> acc_;                     ///< per sphere: the summed pass's sums
     std::vector<std::uint16_t> owner_;               ///< per sphere: owning thread or `straddles`
     std::vector<std::vector<std::uint32_t>> shared_; ///< per thread: its straddling spheres
     std::vector<std::size_t> block_split_;           ///< first block of each thread's range, then n

@@ -33,5 +33,19 @@ inline void store_columns(__m256d r0, __m256d r1, __m256d r2, __m256d r3, double
     _mm256_storeu_pd(z, _mm256_permute2f128_pd(t0, t2, 0x31));
 }
 
+/// Columns x[0..3], y[0..3], z[0..3] as four rows (x y z 0): store_columns' inverse.
+inline void load_rows(const double* x, const double* y, const double* z, __m256d (&rows)[4]) {
+    const __m256d vx = _mm256_loadu_pd(x), vy = _mm256_loadu_pd(y), vz = _mm256_loadu_pd(z);
+    const __m256d zero = _mm256_setzero_pd();
+    const __m256d t0 = _mm256_unpacklo_pd(vx, vy); // x0 y0 x2 y2
+    const __m256d t1 = _mm256_unpackhi_pd(vx, vy); // x1 y1 x3 y3
+    const __m256d t2 = _mm256_unpacklo_pd(vz, zero); // z0 0 z2 0
+    const __m256d t3 = _mm256_unpackhi_pd(vz, zero); // z1 0 z3 0
+    rows[0] = _mm256_permute2f128_pd(t0, t2, 0x20);
+    rows[1] = _mm256_permute2f128_pd(t1, t3, 0x20);
+    rows[2] = _mm256_permute2f128_pd(t0, t2, 0x31);
+    rows[3] = _mm256_permute2f128_pd(t1, t3, 0x31);
+}
+
 } // namespace pendular::simd
 #endif

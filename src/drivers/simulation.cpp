@@ -66,10 +66,16 @@ void Simulation::advance_dry(const std::function<void(std::size_t, std::size_t)>
     // One parallel region for the displacement check, the pairs with their sums and the
     // integration: on a 2-core VM each fork and join cost 5-8 us of a 0.35 ms step.
     int used = 1;
+    // Each thread takes the pass's sums of the spheres it is about to update, then their wall
+    // forces.
+    const auto forces = [&](std::size_t first, std::size_t last) {
+        contact->publish_sums(particles, first, last);
+        add_walls(first, last);
+    };
     SummedStepHooks hooks;
     hooks.after = [&](int thread, int threads) {
         if (thread == 0) used = threads;
-        leapfrog_team(particles, dt, damping, integrate_balance_, thread, threads, add_walls);
+        leapfrog_team(particles, dt, damping, integrate_balance_, thread, threads, forces);
     };
     // The same decisions as neighbors.update(): a rebuild when must_rebuild() holds, else the
     // spheres' displacements counted in the region.
