@@ -19,6 +19,7 @@
 /// Storing the loads and reading them back was a fifth of a dry step on one thread.
 #include "contact/contact_force_pass.hpp"
 #include "core/plain_vec3.hpp"
+#include "core/lane_mask.hpp"
 #include "core/simd_rows.hpp"
 #include "core/spin_barrier.hpp"
 #include "core/thread_balance.hpp"
@@ -171,7 +172,6 @@ private:
         double d[3][block]; ///< x_j - x_i in; unit normal out
         double ri[block], rj[block];
         double gap[block];            ///< out
-        std::uint8_t touching[block]; ///< out: gap < 0
         std::uint8_t pair_of[block];  ///< out: pair (in the block) of lane k
     };
 
@@ -188,6 +188,7 @@ private:
         double n_cross_f[3][block];
         double tqi[3][block], tqj[3][block]; ///< out (summed pass): the torques on i and j
         double fn[block], cap[block], s2[block]; ///< normal force, Coulomb cap, |spring|^2
+        double cap2[block];                      ///< cap^2
         std::uint8_t slide_of[block];            ///< lane of the k-th sliding pair
     };
 
@@ -406,7 +407,6 @@ private:
             const double gap = dist - g.ri[k] - g.rj[k];
             ((1.0 / dist) * d).to_lane(g.d, k);
             g.gap[k] = gap;
-            g.touching[k] = gap < 0.0;
         }
     }
 
@@ -415,11 +415,7 @@ private:
     static std::size_t gather_touching(const ParticleStore& p, const ContactTable& t,
                                        std::size_t begin, std::size_t count, Geometry& g,
                                        Lanes& l) {
-        std::size_t m = 0;
-        for (std::size_t k = 0; k < count; ++k) {
-            g.pair_of[m] = static_cast<std::uint8_t>(k);
-            m += g.touching[k];
-        }
+        const std::size_t m = lanes::list(lanes::negative(g.gap, count), g.pair_of);
         std::size_t q = 0;
 #if defined(PENDULAR_SIMD_ROWS)
         // Four lanes at a time: each sphere's or pair's 3-vector is one row, transposed.
@@ -497,13 +493,10 @@ private:
             s.to_lane(l.shear, k);
             l.fn[k] = fn;
             l.cap[k] = cap;
+            l.cap2[k] = cap * cap;
             l.s2[k] = dot(s, s);
         }
-        std::size_t sliding = 0;
-        for (std::size_t k = 0; k < count; ++k) {
-            l.slide_of[sliding] = static_cast<std::uint8_t>(k);
-            sliding += l.s2[k] > l.cap[k] * l.cap[k];
-        }
+        const std::size_t sliding = lanes::list(lanes::less(l.cap2, l.s2, count), l.slide_of);
         for (std::size_t q = 0; q < sliding; ++q) {
             const std::size_t k = l.slide_of[q];
             V s = V::lane(l.shear, k);
