@@ -415,7 +415,8 @@ private:
     static std::size_t gather_touching(const ParticleStore& p, const ContactTable& t,
                                        std::size_t begin, std::size_t count, Geometry& g,
                                        Lanes& l) {
-        const std::size_t m = lanes::list(lanes::negative(g.gap, count), g.pair_of);
+        const std::uint64_t mask = lanes::negative(g.gap, count);
+        const std::size_t m = lanes::list(mask, g.pair_of);
         std::size_t q = 0;
 #if defined(PENDULAR_SIMD_ROWS)
         // Four lanes at a time: each sphere's or pair's 3-vector is one row, transposed.
@@ -449,6 +450,23 @@ private:
                 l.shear[a][q] = t.shear[c][a];
             }
         }
+#if defined(__AVX512F__)
+        // The block's own arrays compressed eight lanes at a time (the same values).
+        q = 0;
+        for (std::size_t k = 0; k < count; k += 8) {
+            const __mmask8 keep = static_cast<__mmask8>(mask >> k);
+            const __mmask8 out = static_cast<__mmask8>((1u << std::popcount(unsigned(keep))) - 1);
+            const auto pack = [&](const double* from, double* to) {
+                _mm512_mask_storeu_pd(to + q, out, _mm512_maskz_compress_pd(keep, _mm512_loadu_pd(from + k)));
+            };
+            for (int a = 0; a < 3; ++a) pack(g.d[a], l.n[a]);
+            pack(g.ri, l.ri);
+            pack(g.rj, l.rj);
+            pack(g.gap, l.overlap);
+            q += std::size_t(std::popcount(unsigned(keep)));
+        }
+        for (q = 0; q < m; ++q) l.overlap[q] = -l.overlap[q];
+#else
         for (q = 0; q < m; ++q) {
             const std::size_t k = g.pair_of[q];
             for (int a = 0; a < 3; ++a) l.n[a][q] = g.d[a][k];
@@ -456,6 +474,7 @@ private:
             l.rj[q] = g.rj[k];
             l.overlap[q] = -g.gap[k];
         }
+#endif
         return m;
     }
 
