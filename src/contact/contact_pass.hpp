@@ -173,6 +173,7 @@ private:
         double ri[block], rj[block];
         double gap[block];            ///< out
         std::uint8_t pair_of[block];  ///< out: pair (in the block) of lane k
+        std::uint64_t touching;       ///< out: bit k set if pair k touches
     };
 
     /// Inputs and outputs of the touching pairs of a block, packed (lane k = pair pair_of[k]).
@@ -415,7 +416,7 @@ private:
     static std::size_t gather_touching(const ParticleStore& p, const ContactTable& t,
                                        std::size_t begin, std::size_t count, Geometry& g,
                                        Lanes& l) {
-        const std::uint64_t mask = lanes::negative(g.gap, count);
+        const std::uint64_t mask = g.touching = lanes::negative(g.gap, count);
         const std::size_t m = lanes::list(mask, g.pair_of);
         std::size_t q = 0;
 #if defined(PENDULAR_SIMD_ROWS)
@@ -541,26 +542,37 @@ private:
     /// zero for the others (their shear history ends).
     static void scatter(const Geometry& g, const Lanes& l, std::size_t begin, std::size_t count,
                         std::size_t touching, ContactTable& t, bool store_loads) {
-        for (std::size_t k = 0; k < count; ++k) {
+        std::copy(g.gap, g.gap + count, t.gap.data() + begin);
+        std::size_t k = 0;
+#if defined(__AVX512F__)
+        // Eight pairs at a time: the springs expanded back to their pairs (zero where a pair
+        // does not touch), then both 3-vectors stored as rows.
+        for (std::size_t q = 0; k + 8 <= count; k += 8) {
+            const __mmask8 keep = static_cast<__mmask8>(g.touching >> k);
+            const auto column = [&](int a) { return _mm512_loadu_pd(g.d[a] + k); };
+            const auto spring = [&](int a) {
+                return _mm512_maskz_expand_pd(keep, _mm512_loadu_pd(l.shear[a] + q));
+            };
+            simd::store_vec3x8(column(0), column(1), column(2), t.normal[begin + k].data());
+            simd::store_vec3x8(spring(0), spring(1), spring(2), t.shear[begin + k].data());
+            q += std::size_t(std::popcount(unsigned(keep)));
+        }
+#endif
+        // The rest one by one; their touching lanes are the last ones.
+        const std::size_t rest = k;
+        for (; k < count; ++k) {
             const std::size_t c = begin + k;
             for (int a = 0; a < 3; ++a) t.normal[c][a] = g.d[a][k];
-            t.gap[c] = g.gap[k];
             t.shear[c].setZero();
         }
-        for (std::size_t q = 0; q < touching; ++q) {
+        const std::uint64_t before_rest = rest < 64 ? (std::uint64_t(1) << rest) - 1 : ~std::uint64_t(0);
+        for (std::size_t q = std::size_t(std::popcount(g.touching & before_rest)); q < touching; ++q) {
             const std::size_t c = begin + g.pair_of[q];
             for (int a = 0; a < 3; ++a) t.shear[c][a] = l.shear[a][q];
         }
         if (!store_loads) return;
-        for (std::size_t k = 0; k < count; ++k) t.load[begin + k] = PairLoad{};
-        for (std::size_t q = 0; q < touching; ++q) {
-            PairLoad& load = t.load[begin + g.pair_of[q]];
-            for (int a = 0; a < 3; ++a) {
-                load.force[a] = l.force[a][q];
-                load.n_cross_f[a] = l.n_cross_f[a][q];
-            }
-            load.half_overlap = 0.5 * l.overlap[q];
-        }
+        for (k = 0; k < count; ++k) t.load[begin + k] = PairLoad{};
+        for (std::size_t q = 0; q < touching; ++q) store_load(l, q, t.load[begin + g.pair_of[q]]);
     }
 
     ContactParams params_;

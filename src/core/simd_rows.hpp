@@ -47,5 +47,25 @@ inline void load_rows(const double* x, const double* y, const double* z, __m256d
     rows[3] = _mm256_permute2f128_pd(t1, t3, 0x31);
 }
 
+#if defined(__AVX512F__)
+/// Eight lanes of three columns (x[0..7], y[0..7], z[0..7]) stored as eight 3-vectors, the
+/// 24 doubles at `out` (three 512-bit stores instead of 24 scalar ones).
+inline void store_vec3x8(__m512d x, __m512d y, __m512d z, double* out) {
+    // Each output register: x and y lanes from one two-source permute, z inserted by a masked
+    // one. Index bit 3 picks the second source.
+    const __m512i xy0 = _mm512_setr_epi64(0, 8, 0, 1, 9, 0, 2, 10);
+    const __m512i z0 = _mm512_setr_epi64(0, 0, 0, 0, 0, 1, 0, 0);
+    const __m512i xy1 = _mm512_setr_epi64(0, 3, 11, 0, 4, 12, 0, 5);
+    const __m512i z1 = _mm512_setr_epi64(2, 0, 0, 3, 0, 0, 4, 0);
+    const __m512i xy2 = _mm512_setr_epi64(13, 0, 6, 14, 0, 7, 15, 0);
+    const __m512i z2 = _mm512_setr_epi64(0, 5, 0, 0, 6, 0, 0, 7);
+    _mm512_storeu_pd(out, _mm512_mask_permutexvar_pd(_mm512_permutex2var_pd(x, xy0, y), 0x24, z0, z));
+    _mm512_storeu_pd(out + 8,
+                     _mm512_mask_permutexvar_pd(_mm512_permutex2var_pd(x, xy1, y), 0x49, z1, z));
+    _mm512_storeu_pd(out + 16,
+                     _mm512_mask_permutexvar_pd(_mm512_permutex2var_pd(x, xy2, y), 0x92, z2, z));
+}
+#endif
+
 } // namespace pendular::simd
 #endif
