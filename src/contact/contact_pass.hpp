@@ -18,8 +18,8 @@
 /// the spheres in the pass itself and stores no load (refresh_loads() stores them on demand).
 /// Storing the loads and reading them back was a fifth of a dry step on one thread.
 #include "contact/contact_force_pass.hpp"
-#include "core/plain_vec3.hpp"
 #include "core/lane_mask.hpp"
+#include "core/plain_vec3.hpp"
 #include "core/simd_rows.hpp"
 #include "core/spin_barrier.hpp"
 #include "core/thread_balance.hpp"
@@ -171,9 +171,9 @@ private:
     struct Geometry {
         double d[3][block]; ///< x_j - x_i in; unit normal out
         double ri[block], rj[block];
-        double gap[block];            ///< out
-        std::uint8_t pair_of[block];  ///< out: pair (in the block) of lane k
-        std::uint64_t touching;       ///< out: bit k set if pair k touches
+        double gap[block];           ///< out
+        std::uint8_t pair_of[block]; ///< out: pair (in the block) of lane k
+        std::uint64_t touching;      ///< out: bit k set if pair k touches
     };
 
     /// Inputs and outputs of the touching pairs of a block, packed (lane k = pair pair_of[k]).
@@ -187,7 +187,7 @@ private:
         double shear[3][block]; ///< shear spring, in and out
         double force[3][block]; ///< out: force on j
         double n_cross_f[3][block];
-        double tqi[3][block], tqj[3][block]; ///< out (summed pass): the torques on i and j
+        double tqi[3][block], tqj[3][block];     ///< out (summed pass): the torques on i and j
         double fn[block], cap[block], s2[block]; ///< normal force, Coulomb cap, |spring|^2
         double cap2[block];                      ///< cap^2
         std::uint8_t slide_of[block];            ///< lane of the k-th sliding pair
@@ -458,7 +458,8 @@ private:
             const __mmask8 keep = static_cast<__mmask8>(mask >> k);
             const __mmask8 out = static_cast<__mmask8>((1u << std::popcount(unsigned(keep))) - 1);
             const auto pack = [&](const double* from, double* to) {
-                _mm512_mask_storeu_pd(to + q, out, _mm512_maskz_compress_pd(keep, _mm512_loadu_pd(from + k)));
+                _mm512_mask_storeu_pd(to + q, out,
+                                      _mm512_maskz_compress_pd(keep, _mm512_loadu_pd(from + k)));
             };
             for (int a = 0; a < 3; ++a) pack(g.d[a], l.n[a]);
             pack(g.ri, l.ri);
@@ -483,7 +484,8 @@ private:
     /// (SIMD), the Coulomb slide on the sliding lanes only (its square root and division were
     /// a tenth of the kernel, and in a packing near equilibrium few contacts slide), then the
     /// forces (SIMD). The same operations as Law::eval, so the same bits.
-    template <bool torques> static void kernel(const Law& law_ref, double dt, std::size_t count, Lanes& l) {
+    template <bool torques>
+    static void kernel(const Law& law_ref, double dt, std::size_t count, Lanes& l) {
         // Not `omp simd`: GCC 12 turns the loop's small structs into per-lane arrays under it
         // and then gives up. `ivdep` tells it that the lanes are independent (it cannot prove
         // that the law's parameters are not among the outputs).
@@ -565,8 +567,10 @@ private:
             for (int a = 0; a < 3; ++a) t.normal[c][a] = g.d[a][k];
             t.shear[c].setZero();
         }
-        const std::uint64_t before_rest = rest < 64 ? (std::uint64_t(1) << rest) - 1 : ~std::uint64_t(0);
-        for (std::size_t q = std::size_t(std::popcount(g.touching & before_rest)); q < touching; ++q) {
+        const std::uint64_t before_rest =
+            rest < 64 ? (std::uint64_t(1) << rest) - 1 : ~std::uint64_t(0);
+        for (std::size_t q = std::size_t(std::popcount(g.touching & before_rest)); q < touching;
+             ++q) {
             const std::size_t c = begin + g.pair_of[q];
             for (int a = 0; a < 3; ++a) t.shear[c][a] = l.shear[a][q];
         }

@@ -18,7 +18,8 @@ inline std::uint64_t less(const double* a, const double* b, std::size_t count) {
     std::size_t k = 0;
 #if defined(PENDULAR_SIMD_ROWS)
     for (; k + 4 <= count; k += 4) {
-        const __m256d lt = _mm256_cmp_pd(_mm256_loadu_pd(a + k), _mm256_loadu_pd(b + k), _CMP_LT_OQ);
+        const __m256d lt =
+            _mm256_cmp_pd(_mm256_loadu_pd(a + k), _mm256_loadu_pd(b + k), _CMP_LT_OQ);
         mask |= std::uint64_t(unsigned(_mm256_movemask_pd(lt))) << k;
     }
 #endif
@@ -43,7 +44,8 @@ inline std::uint64_t negative(const double* a, std::size_t count) {
 /// The lanes whose bits are set, ascending, into out[0..]; returns how many.
 inline std::size_t list(std::uint64_t mask, std::uint8_t* out) {
     std::size_t m = 0;
-    for (; mask != 0; mask &= mask - 1) out[m++] = static_cast<std::uint8_t>(std::countr_zero(mask));
+    for (; mask != 0; mask &= mask - 1)
+        out[m++] = static_cast<std::uint8_t>(std::countr_zero(mask));
     return m;
 }
 

@@ -37,8 +37,8 @@ inline void store_columns(__m256d r0, __m256d r1, __m256d r2, __m256d r3, double
 inline void load_rows(const double* x, const double* y, const double* z, __m256d (&rows)[4]) {
     const __m256d vx = _mm256_loadu_pd(x), vy = _mm256_loadu_pd(y), vz = _mm256_loadu_pd(z);
     const __m256d zero = _mm256_setzero_pd();
-    const __m256d t0 = _mm256_unpacklo_pd(vx, vy); // x0 y0 x2 y2
-    const __m256d t1 = _mm256_unpackhi_pd(vx, vy); // x1 y1 x3 y3
+    const __m256d t0 = _mm256_unpacklo_pd(vx, vy);   // x0 y0 x2 y2
+    const __m256d t1 = _mm256_unpackhi_pd(vx, vy);   // x1 y1 x3 y3
     const __m256d t2 = _mm256_unpacklo_pd(vz, zero); // z0 0 z2 0
     const __m256d t3 = _mm256_unpackhi_pd(vz, zero); // z1 0 z3 0
     rows[0] = _mm256_permute2f128_pd(t0, t2, 0x20);
@@ -59,7 +59,8 @@ inline void store_vec3x8(__m512d x, __m512d y, __m512d z, double* out) {
     const __m512i z1 = _mm512_setr_epi64(2, 0, 0, 3, 0, 0, 4, 0);
     const __m512i xy2 = _mm512_setr_epi64(13, 0, 6, 14, 0, 7, 15, 0);
     const __m512i z2 = _mm512_setr_epi64(0, 5, 0, 0, 6, 0, 0, 7);
-    _mm512_storeu_pd(out, _mm512_mask_permutexvar_pd(_mm512_permutex2var_pd(x, xy0, y), 0x24, z0, z));
+    _mm512_storeu_pd(out,
+                     _mm512_mask_permutexvar_pd(_mm512_permutex2var_pd(x, xy0, y), 0x24, z0, z));
     _mm512_storeu_pd(out + 8,
                      _mm512_mask_permutexvar_pd(_mm512_permutex2var_pd(x, xy1, y), 0x49, z1, z));
     _mm512_storeu_pd(out + 16,
