@@ -1,9 +1,14 @@
-// The contact pass's row moves (core/simd_rows.hpp) against the scalar copies they replace.
+// The contact pass's row moves (core/simd_rows.hpp) and lane masks (core/lane_mask.hpp)
+// against the scalar code they replace.
+#include "core/lane_mask.hpp"
 #include "core/math.hpp"
 #include "core/simd_rows.hpp"
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
+#include <random>
 #include <sys/mman.h>
 #include <unistd.h>
 #include <vector>
@@ -46,7 +51,67 @@ TEST(SimdRows, LoadReadsNothingPastTheVector) {
     EXPECT_EQ(lanes[3], 0.0);
     munmap(map, std::size_t(2 * page));
 }
-#else
+TEST(SimdRows, ColumnsOfFourLanesBecomeRowsWithAZeroFourthLane) {
+    const double x[4] = {1, 2, 3, 4}, y[4] = {-5, -6, -7, -8}, z[4] = {1e-300, 0.5, -0.0, 9};
+    __m256d rows[4];
+    simd::load_rows(x, y, z, rows);
+    for (int u = 0; u < 4; ++u) {
+        alignas(32) double r[4];
+        _mm256_store_pd(r, rows[u]);
+        EXPECT_EQ(r[0], x[u]);
+        EXPECT_EQ(r[1], y[u]);
+        EXPECT_EQ(r[2], z[u]);
+        EXPECT_EQ(r[3], 0.0);
+        EXPECT_EQ(std::signbit(r[2]), std::signbit(z[u]));
+    }
+}
+#endif
+
+#if defined(__AVX512F__)
+TEST(SimdRows, EightLanesStoredAsEightVectorsAndNothingElse) {
+    double cols[3][8];
+    for (int a = 0; a < 3; ++a)
+        for (int k = 0; k < 8; ++k) cols[a][k] = 100.0 * a + k + 0.25;
+    std::vector<double> out(26, -1.0); // one guard value on each side
+    simd::store_vec3x8(_mm512_loadu_pd(cols[0]), _mm512_loadu_pd(cols[1]), _mm512_loadu_pd(cols[2]),
+                       out.data() + 1);
+    EXPECT_EQ(out.front(), -1.0);
+    EXPECT_EQ(out.back(), -1.0);
+    for (int k = 0; k < 8; ++k)
+        for (int a = 0; a < 3; ++a) EXPECT_EQ(out[1 + 3 * k + a], cols[a][k]) << k << " " << a;
+}
+#endif
+
+TEST(LaneMask, MasksAndListsEqualTheScalarTests) {
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    for (std::size_t count : {0u, 1u, 3u, 4u, 5u, 31u, 63u, 64u}) {
+        double a[64], b[64];
+        for (std::size_t k = 0; k < 64; ++k) {
+            a[k] = k % 11 == 5 ? nan : u(rng);
+            b[k] = k % 13 == 7 ? nan : (k % 9 == 0 ? a[k] : u(rng));
+        }
+        a[0] = -0.0; // not negative
+        const std::uint64_t less = lanes::less(a, b, count), neg = lanes::negative(a, count);
+        std::uint8_t listed[64];
+        const std::size_t n = lanes::list(less, listed);
+        std::size_t expected = 0;
+        for (std::size_t k = 0; k < 64; ++k) {
+            const bool in = k < count;
+            EXPECT_EQ(bool((less >> k) & 1u), in && a[k] < b[k]) << count << " " << k;
+            EXPECT_EQ(bool((neg >> k) & 1u), in && a[k] < 0.0) << count << " " << k;
+            if (in && a[k] < b[k]) {
+                ASSERT_LT(expected, n);
+                EXPECT_EQ(listed[expected], k);
+                ++expected;
+            }
+        }
+        EXPECT_EQ(n, expected);
+    }
+}
+
+#if !defined(PENDULAR_SIMD_ROWS)
 TEST(SimdRows, NotCompiledWithoutAvx2) {
     GTEST_SKIP() << "this build's target has no AVX2: the contact pass copies component by "
                     "component";
