@@ -140,7 +140,17 @@ public:
     }
 
     void publish_sums(ParticleStore& p, std::size_t first, std::size_t last) const override {
-        for (std::size_t s = first; s < last; ++s) {
+        std::size_t s = first;
+#if defined(PENDULAR_SIMD_ROWS)
+        // Rows stored whole: a row's lane 3 (zero) lands on the next sphere's first component,
+        // which that sphere's own store then overwrites; the range's last sphere goes below, so
+        // nothing past the range is written.
+        for (; s + 1 < last; ++s) {
+            _mm256_storeu_pd(p.f[s].data(), _mm256_load_pd(acc_[s].f));
+            _mm256_storeu_pd(p.torque[s].data(), _mm256_load_pd(acc_[s].t));
+        }
+#endif
+        for (; s < last; ++s) {
             const SphereSum& a = acc_[s];
             p.f[s] = Vec3(a.f[0], a.f[1], a.f[2]);
             p.torque[s] = Vec3(a.t[0], a.t[1], a.t[2]);
