@@ -462,14 +462,14 @@ private:
             }
         }
 #if defined(__AVX512F__)
-        // The block's own arrays compressed eight lanes at a time (the same values).
+        // The block's own arrays compressed eight lanes at a time (the same values). q never
+        // passes k, so each store stays inside the arrays; its lanes past the touching ones are
+        // overwritten by the next store or never read.
         q = 0;
         for (std::size_t k = 0; k < count; k += 8) {
             const __mmask8 keep = static_cast<__mmask8>(mask >> k);
-            const __mmask8 out = static_cast<__mmask8>((1u << std::popcount(unsigned(keep))) - 1);
             const auto pack = [&](const double* from, double* to) {
-                _mm512_mask_storeu_pd(to + q, out,
-                                      _mm512_maskz_compress_pd(keep, _mm512_loadu_pd(from + k)));
+                _mm512_storeu_pd(to + q, _mm512_maskz_compress_pd(keep, _mm512_loadu_pd(from + k)));
             };
             for (int a = 0; a < 3; ++a) pack(g.d[a], l.n[a]);
             pack(g.ri, l.ri);
