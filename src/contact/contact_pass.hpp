@@ -16,7 +16,9 @@
 /// Two ways to hand the forces to the spheres: compute() stores each pair's load for the later
 /// passes and the gather; compute_summed(), for a step with no later pass (dry), adds them to
 /// the spheres in the pass itself and stores no load (refresh_loads() stores them on demand).
-/// Storing the loads and reading them back was a fifth of a dry step on one thread.
+/// Storing the loads and reading them back was a fifth of a dry step on one thread. The sums
+/// go into the pass's own 64-byte row per sphere (256-bit adds; copied into p.f by
+/// publish_sums()): the scalar adds were 75 instructions per touching pair.
 #include "contact/contact_force_pass.hpp"
 #include "core/lane_mask.hpp"
 #include "core/plain_vec3.hpp"
@@ -197,7 +199,7 @@ private:
         double shear[3][block]; ///< shear spring, in and out
         double force[3][block]; ///< out: force on j
         double n_cross_f[3][block];
-        double tqi[3][block], tqj[3][block];     ///< out (summed pass): the torques on i and j
+        double tqi[3][block], tqj[3][block];     ///< out (summed pass): arm (n x f) of i, of j
         double fn[block], cap[block], s2[block]; ///< normal force, Coulomb cap, |spring|^2
         double cap2[block];                      ///< cap^2
         std::uint8_t slide_of[block];            ///< lane of the k-th sliding pair
@@ -542,7 +544,7 @@ private:
             f.to_lane(l.force, k);
             const V nf = cross(n, f);
             nf.to_lane(l.n_cross_f, k);
-            if constexpr (torques) { // -arm (n x f), arm = radius - overlap / 2, as the gather
+            if constexpr (torques) { // minus the torques: arm = radius - overlap / 2, as the gather
                 const double half_overlap = 0.5 * l.overlap[k];
                 ((l.ri[k] - half_overlap) * nf).to_lane(l.tqi, k);
                 ((l.rj[k] - half_overlap) * nf).to_lane(l.tqj, k);
