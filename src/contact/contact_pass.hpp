@@ -79,6 +79,7 @@ public:
         acc_.resize(n);
         shared_.resize(std::size_t(max_threads));
         beyond_.assign(std::size_t(max_threads), 0);
+        last_foreign_.resize(std::size_t(max_threads));
         bool new_owners = plan_splits(t, n, n_blocks, max_threads);
         int used = 1;
         bool stopped = false;
@@ -105,13 +106,24 @@ public:
                 }
             }
             barrier_.wait(nt);
+            // Spheres that an earlier thread owns and that have pairs in my range are
+            // straddling spheres (a pair's spheres are owned by its thread or an earlier
+            // one); past the last of them, a block's spheres are all mine.
+            if (new_owners) {
+                std::int64_t last = -1;
+                for (const auto& list : shared_)
+                    for (const std::uint32_t sphere : list)
+                        if (owner_[sphere] < th) last = std::max(last, std::int64_t(sphere));
+                last_foreign_[std::size_t(th)] = last;
+            }
             std::size_t beyond = 0; // every thread adds the same counts: all stop or none
             for (int u = 0; u < nt; ++u) beyond += beyond_[std::size_t(u)];
             if (beyond > 0) {
                 if (th == 0) stopped = true;
             } else {
                 const double start = omp_get_wtime();
-                const Sums sums{acc_.data(), owner_.data(), std::uint16_t(th)};
+                const std::int64_t last_foreign = last_foreign_[std::size_t(th)];
+                const Sums sums{acc_.data(), owner_.data(), std::uint16_t(th), last_foreign};
                 const std::size_t first = block_split_[std::size_t(th)];
                 const std::size_t last = block_split_[std::size_t(th) + 1];
                 for (std::size_t b = first; b < last; ++b) run_block(p, t, dt, b, &sums);
@@ -217,6 +229,7 @@ private:
         SphereSum* acc;
         const std::uint16_t* owner;
         std::uint16_t me;
+        std::int64_t last_foreign; ///< highest sphere owned by an earlier thread (-1: none)
     };
 
     static std::size_t blocks(const ContactTable& t) {
@@ -285,13 +298,21 @@ private:
         else
             kernel<false>(law_, dt, touching, l);
         scatter(g, l, begin, count, touching, t, sums == nullptr);
-        if (sums) add_to_spheres(g, l, begin, touching, t, *sums);
+        if (sums) {
+            // Pairs are sorted by i, and j > i: past last_foreign every sphere is mine.
+            if (std::int64_t(t.i[begin]) > sums->last_foreign)
+                add_to_spheres<true>(g, l, begin, touching, t, *sums);
+            else
+                add_to_spheres<false>(g, l, begin, touching, t, *sums);
+        }
     }
 
     /// The touching pairs' forces on the spheres `sums.me` owns, in pair order (that of the
     /// gather: each sphere's pairs ascending; a pair that does not touch adds nothing).
     /// A pair with a sphere that an earlier thread owns (the pair lies in my range: the sphere
     /// straddles) stores its load instead, which sum_straddling() adds after the barrier.
+    /// `all_mine`: every sphere of the block is owned by this thread (no owner looked up).
+    template <bool all_mine>
     static void add_to_spheres(const Geometry& g, const Lanes& l, std::size_t begin,
                                std::size_t touching, ContactTable& t, const Sums& sums) {
         std::size_t q = 0;
@@ -311,7 +332,8 @@ private:
             simd::load_rows(&l.tqj[0][q], &l.tqj[1][q], &l.tqj[2][q], Tj);
             for (int u = 0; u < 4; ++u) {
                 const std::size_t c = begin + g.pair_of[q + u], i = t.i[c], j = t.j[c];
-                const bool own_i = sums.owner[i] == sums.me, own_j = sums.owner[j] == sums.me;
+                const bool own_i = all_mine || sums.owner[i] == sums.me;
+                const bool own_j = all_mine || sums.owner[j] == sums.me;
                 if (!own_i || !own_j) store_load(l, q + u, t.load[c]);
                 if (own_i) {
                     sub(sums.acc[i].f, F[u]);
@@ -326,7 +348,8 @@ private:
 #endif
         for (; q < touching; ++q) {
             const std::size_t c = begin + g.pair_of[q], i = t.i[c], j = t.j[c];
-            const bool own_i = sums.owner[i] == sums.me, own_j = sums.owner[j] == sums.me;
+            const bool own_i = all_mine || sums.owner[i] == sums.me;
+            const bool own_j = all_mine || sums.owner[j] == sums.me;
             if (!own_i || !own_j) store_load(l, q, t.load[c]);
             for (int a = 0; a < 3; ++a) {
                 if (own_i) {
@@ -600,6 +623,7 @@ private:
     std::vector<std::vector<std::uint32_t>> shared_; ///< per thread: its straddling spheres
     std::vector<std::size_t> block_split_;           ///< first block of each thread's range, then n
     SpinBarrier barrier_;                            ///< the region's barriers (see its doc)
+    std::vector<std::int64_t> last_foreign_;         ///< per thread: see compute_summed
     std::vector<std::size_t> beyond_;                ///< per thread: hooks.check's count
     // What the owners were worked out for: table, its index_version, pairs and spheres.
     const ContactTable* owners_table_ = nullptr;
