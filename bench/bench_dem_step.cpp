@@ -8,11 +8,11 @@
 // radius, default: that of `pendular run`). Threads: OMP_NUM_THREADS. See bench/README.md.
 #include "capillary/capillary_pass.hpp"
 #include "contact/registry.hpp"
-#include "drivers/experiment.hpp"
-#include "drivers/packing_file.hpp"
 #include "drivers/protocol.hpp"
 #include "drivers/sample_generator.hpp"
 #include "drivers/simulation.hpp"
+#include "io/packing_file.hpp"
+#include "run/experiment.hpp"
 
 #include <algorithm>
 #include <benchmark/benchmark.h>

@@ -5,8 +5,9 @@ include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
 set(PENDULAR_LIBRARIES pendular_core pendular_neighbor pendular_contact pendular_capillary
-                       pendular_model pendular_drivers pendular_analysis pendular_io)
-# pendular::pendular: everything (the io layer pulls in the others).
+                       pendular_model pendular_drivers pendular_analysis pendular_io
+                       pendular_run)
+# pendular::pendular: everything (the run layer pulls in the others).
 add_library(pendular_all INTERFACE)
 target_link_libraries(pendular_all INTERFACE ${PENDULAR_LIBRARIES})
 set_target_properties(pendular_all PROPERTIES EXPORT_NAME pendular)

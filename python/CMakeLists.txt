@@ -6,7 +6,7 @@ find_package(pybind11 CONFIG REQUIRED)
 pybind11_add_module(pendular_python MODULE NO_EXTRAS pendular_module.cpp)
 set_target_properties(pendular_python PROPERTIES OUTPUT_NAME pendular
                                                  LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python)
-target_link_libraries(pendular_python PRIVATE pendular_io pendular_capillary pendular_model)
+target_link_libraries(pendular_python PRIVATE pendular_run pendular_capillary pendular_model)
 pendular_warnings(pendular_python)
 install(TARGETS pendular_python LIBRARY DESTINATION lib/python3/dist-packages)
 target_compile_definitions(pendular_python PRIVATE PENDULAR_VERSION_STRING="${PROJECT_VERSION}")

@@ -7,10 +7,10 @@
 #include "analysis/stress.hpp"
 #include "capillary/bridge_model_registry.hpp"
 #include "core/error.hpp"
-#include "io/dem_runner.hpp"
 #include "io/field_spec.hpp"
 #include "io/model_scenario.hpp"
 #include "model/loading_path.hpp"
+#include "run/dem_runner.hpp"
 
 #include <atomic>
 #include <cmath>

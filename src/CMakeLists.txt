@@ -1,5 +1,5 @@
 # One static library per layer; dependencies point one way (see ARCHITECTURE.md):
-# core <- neighbor <- {contact, capillary} <- drivers <- analysis <- io ; model <- core.
+# core <- neighbor <- contact <- capillary <- drivers <- analysis <- io <- run ; model <- core.
 add_subdirectory(core)
 add_subdirectory(neighbor)
 add_subdirectory(contact)
@@ -8,3 +8,4 @@ add_subdirectory(model)
 add_subdirectory(drivers)
 add_subdirectory(analysis)
 add_subdirectory(io)
+add_subdirectory(run)

@@ -39,17 +39,17 @@ pendular_test(test_contact_law unit LIBS pendular_drivers SOURCES unit/test_cont
 pendular_test(test_neighbors unit LIBS pendular_drivers SOURCES unit/test_neighbors.cpp)
 pendular_test(test_dem_scenario unit LIBS pendular_io SOURCES unit/test_dem_scenario.cpp)
 add_dependencies(test_dem_scenario pendular)
-pendular_test(test_threads consistency PROCESSORS 2 LIBS pendular_drivers
+pendular_test(test_threads consistency PROCESSORS 2 LIBS pendular_run
               SOURCES consistency/test_threads.cpp)
 pendular_test(test_dem_collision validation LIBS pendular_drivers
               SOURCES validation/test_dem_collision.cpp)
 pendular_test(test_fabric unit LIBS pendular_analysis SOURCES unit/test_fabric.cpp)
-pendular_test(test_capillary_dem validation LIBS pendular_analysis
+pendular_test(test_capillary_dem validation LIBS pendular_run
               SOURCES validation/test_capillary_dem.cpp)
-pendular_test(test_quasi_static validation LIBS pendular_drivers SOURCES validation/test_quasi_static.cpp)
-pendular_test(test_density_scaling validation LIBS pendular_analysis
+pendular_test(test_quasi_static validation LIBS pendular_run SOURCES validation/test_quasi_static.cpp)
+pendular_test(test_density_scaling validation LIBS pendular_run
               SOURCES validation/test_density_scaling.cpp)
-pendular_test(test_dem_preparation validation LIBS pendular_analysis
+pendular_test(test_dem_preparation validation LIBS pendular_run
               SOURCES validation/test_dem_preparation.cpp)
 
 # ---- capillary ----
@@ -80,8 +80,8 @@ add_dependencies(test_model_cli pendular)
 
 # ---- cli / python ----
 
-# ---- usability (issue 6) ----
-pendular_test(test_checkpoint consistency LIBS pendular_io SOURCES unit/test_checkpoint.cpp)
+# ---- usability: checkpoints, CLI, Python ----
+pendular_test(test_checkpoint consistency LIBS pendular_run SOURCES unit/test_checkpoint.cpp)
 if(PENDULAR_BUILD_PYTHON)
   # pytest: the module (tests/python), ParaView files, SIGKILL/SIGINT restarts of the CLI.
   add_test(NAME python_tests

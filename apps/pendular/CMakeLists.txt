@@ -11,7 +11,7 @@ add_executable(pendular
   cmd_model_calibrate.cpp
   cmd_model_compare.cpp
 )
-target_link_libraries(pendular PRIVATE pendular_io pendular_capillary pendular_model CLI11::CLI11
+target_link_libraries(pendular PRIVATE pendular_run pendular_capillary pendular_model CLI11::CLI11
                                        nlohmann_json::nlohmann_json)
 target_compile_definitions(pendular PRIVATE PENDULAR_VERSION="${PROJECT_VERSION}"
                                             PENDULAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -2,10 +2,10 @@
 /// curves (least squares on q and eps_vol against eps_axial) and writes a scenario with them.
 #include "commands.hpp"
 #include "core/error.hpp"
-#include "core/math.hpp"
+#include "io/dem_output.hpp"
 #include "io/model_output.hpp"
 #include "io/model_scenario.hpp"
-#include "model/calibration.hpp"
+#include "model/dem_comparison.hpp"
 #include "model_common.hpp"
 
 #include <algorithm>
@@ -13,40 +13,8 @@
 #include <filesystem>
 #include <fmt/format.h>
 #include <iostream>
-#include <sstream>
 
 namespace pendular::cli {
-
-namespace {
-std::vector<std::string> split_keys(const std::string& s) {
-    std::vector<std::string> out;
-    std::stringstream ss(s);
-    std::string k;
-    while (std::getline(ss, k, ','))
-        if (!k.empty()) out.push_back(k);
-    return out;
-}
-
-/// Value in scenario units (deg for angles).
-double display(const std::string& key, double v) {
-    return key == "model.phi_mu" || key == "model.phi_0" ? rad_to_deg(v) : v;
-}
-
-/// Resamples a DEM curve at n strains evenly spaced over its range.
-model::CalibrationTarget target_of(const io::DemRun& run, const model::ModelConfig& base, int n) {
-    model::CalibrationTarget t;
-    t.name = run.name;
-    t.path = model_path_for(run, base);
-    const double emax = run.eps_axial.back();
-    for (int i = 1; i <= n; ++i) {
-        const double e = emax * i / n;
-        t.eps_axial.push_back(e);
-        t.q.push_back(model::interpolate(run.eps_axial, run.q, e));
-        t.eps_vol.push_back(model::interpolate(run.eps_axial, run.eps_vol, e));
-    }
-    return t;
-}
-} // namespace
 
 Runner register_model_calibrate(CLI::App& app) {
     struct Opts {
@@ -81,19 +49,13 @@ Runner register_model_calibrate(CLI::App& app) {
         std::vector<model::CalibrationTarget> targets;
         bool any_wet = false;
         for (const auto& d : o->dirs) {
-            const io::DemRun run = io::read_dem_run(d);
+            const model::DemCurves run = io::read_dem_run(d);
             any_wet = any_wet || run.wet;
-            targets.push_back(target_of(run, base, o->points));
+            targets.push_back(model::calibration_target(run, base, o->points));
         }
         model::CalibrationOptions opt;
-        opt.keys = o->fit.empty()
-                       ? std::vector<std::string>{"phi_mu", "m", "lambda", "e_ref", "kn0", "kp0"}
-                       : split_keys(o->fit);
-        if (o->fit.empty() && any_wet) {
-            opt.keys.push_back("f0");
-            opt.keys.push_back("c");
-        }
-        for (auto& k : opt.keys) k = model::fit_parameter(k).key;
+        opt.keys =
+            o->fit.empty() ? model::default_fit_keys(any_wet) : model::parse_fit_keys(o->fit);
         opt.max_iterations = o->iterations;
         opt.strain_increment = o->increment;
         opt.volume_weight = o->volume_weight;
@@ -115,10 +77,10 @@ Runner register_model_calibrate(CLI::App& app) {
         io::Parameters fitted = p;
         nlohmann::json j;
         for (std::size_t i = 0; i < opt.keys.size(); ++i) {
-            const double v = display(opt.keys[i], res.values[i]);
+            const double v = model::scenario_value(opt.keys[i], res.values[i]);
             fitted.set(opt.keys[i], v);
             j["fitted"][opt.keys[i]] = v;
-            j["start"][opt.keys[i]] = display(opt.keys[i], res.start[i]);
+            j["start"][opt.keys[i]] = model::scenario_value(opt.keys[i], res.start[i]);
         }
         if (std::find(opt.keys.begin(), opt.keys.end(), "model.phi_0") == opt.keys.end())
             fitted.set("model.phi_0", fitted.real("model.phi_mu"));
@@ -136,8 +98,8 @@ Runner register_model_calibrate(CLI::App& app) {
                   << res.iterations << " LM iterations, cost " << res.cost_start << " -> "
                   << res.cost << fmt::format(" ({:.2f} s)\n", wall);
         for (std::size_t i = 0; i < opt.keys.size(); ++i) {
-            const double v = display(opt.keys[i], res.values[i]);
-            const double s = display(opt.keys[i], res.start[i]);
+            const double v = model::scenario_value(opt.keys[i], res.values[i]);
+            const double s = model::scenario_value(opt.keys[i], res.start[i]);
             std::cout << fmt::format("  {:<22} {:>12.6g}  (start {:.6g})\n", opt.keys[i], v, s);
             md += fmt::format("| {} | {:.6g} | {:.6g} |\n", opt.keys[i], s, v);
         }

@@ -2,9 +2,10 @@
 /// the DEM's confining pressures, wet with the DEM's initial Sr) and writes the paper's
 /// figures 11-14 (DEM and model on the same axes) and a markdown report of the agreement.
 #include "commands.hpp"
+#include "io/dem_output.hpp"
 #include "io/model_output.hpp"
 #include "io/model_scenario.hpp"
-#include "model/calibration.hpp"
+#include "model/dem_comparison.hpp"
 #include "model_common.hpp"
 #include "python_figure.hpp"
 
@@ -14,18 +15,6 @@
 #include <iostream>
 
 namespace pendular::cli {
-
-namespace {
-struct Peak {
-    double q = 0, eps = 0;
-};
-Peak peak_of(const std::vector<double>& eps, const std::vector<double>& q) {
-    Peak p;
-    for (std::size_t i = 0; i < q.size(); ++i)
-        if (q[i] > p.q) p = {q[i], eps[i]};
-    return p;
-}
-} // namespace
 
 Runner register_model_compare(CLI::App& app) {
     struct Opts {
@@ -61,10 +50,10 @@ Runner register_model_compare(CLI::App& app) {
         nlohmann::json js = nlohmann::json::array();
         std::vector<std::string> fig_args{o->outdir};
         for (const auto& d : o->dirs) {
-            const io::DemRun run = io::read_dem_run(d);
-            const model::ModelConfig cfg = model_path_for(run, base);
+            const model::DemCurves run = io::read_dem_run(d);
+            const model::ModelConfig cfg = model::model_path_for(run, base);
             const model::TestResult res = model::run_test(cfg);
-            const auto rows = triaxial_rows(res.rows);
+            const auto rows = model::triaxial_rows(res.rows);
             std::string name = run.name;
             std::string csv = "eps_axial,q,eps_vol,saturation,cap_s1,cap_s2\n";
             for (std::size_t i = 0; i < run.eps_axial.size(); ++i)
@@ -80,13 +69,9 @@ Runner register_model_compare(CLI::App& app) {
                 mq.push_back(r.q);
                 mv.push_back(r.eps_vol);
             }
-            double s2 = 0;
-            for (std::size_t i = 0; i < run.eps_axial.size(); ++i) {
-                const double dq = model::interpolate(me, mq, run.eps_axial[i]) - run.q[i];
-                s2 += dq * dq;
-            }
-            const double rms = std::sqrt(s2 / static_cast<double>(run.eps_axial.size()));
-            const Peak pd = peak_of(run.eps_axial, run.q), pm = peak_of(me, mq);
+            const double rms = model::rms_q_difference(run, rows);
+            const model::Peak pd = model::peak_of(run.eps_axial, run.q),
+                              pm = model::peak_of(me, mq);
             md += fmt::format("| {} | {} | {:.4g} | {:.3g} | {:.4g} | {:.4g} | {:.3g} | {:.4g} | "
                               "{:.3g} | {:.3g} | {:.3g} | {:.3g} | {:.3g} | {:.3g} |\n",
                               name, run.wet ? "wet" : "dry", 1e-3 * run.confining_pressure,

@@ -3,8 +3,8 @@
 /// newest checkpoint. The orchestration itself is io::DemRunner (shared with Python).
 #include "commands.hpp"
 #include "core/error.hpp"
-#include "io/dem_runner.hpp"
 #include "python_figure.hpp"
+#include "run/dem_runner.hpp"
 
 #include <atomic>
 #include <csignal>

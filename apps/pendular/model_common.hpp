@@ -1,23 +1,12 @@
 #pragma once
-/// Helpers shared by the model subcommands (model, model-calibrate, model-compare).
-#include "io/dem_output.hpp"
+/// Argument helpers shared by the model subcommands (model, model-calibrate, model-compare).
 #include "io/parameters.hpp"
-#include "model/loading_path.hpp"
-#include "model/model_config.hpp"
 
 #include <CLI/CLI.hpp>
 #include <string>
 #include <vector>
 
 namespace pendular::cli {
-
-/// The model set-up reproducing a DEM run's triaxial path: confining pressure, initial void
-/// ratio (from the DEM porosity at the start of the triaxial, given at the confining pressure,
-/// so no isotropic stage), dry or wet with the DEM's initial Sr, final strain of the DEM curve.
-model::ModelConfig model_path_for(const io::DemRun& run, model::ModelConfig base);
-
-/// Triaxial rows only.
-std::vector<model::SeriesRow> triaxial_rows(const std::vector<model::SeriesRow>& rows);
 
 /// Common options: --scenario FILE and --set key=value (repeatable).
 struct ModelOptions {

@@ -1,4 +1,4 @@
-# Capillary bridges (issue 3): exact Laplace-Young solver, dimensionless tables, closed forms,
+# Capillary bridges: exact Laplace-Young solver, dimensionless tables, closed forms,
 # and the hot-path bridge laws the DEM calls.
 add_library(pendular_capillary STATIC
   laplace_young_solver.cpp
@@ -10,5 +10,5 @@ add_library(pendular_capillary STATIC
   bridge_law.cpp
   capillary_pass.cpp
 )
-target_link_libraries(pendular_capillary PUBLIC pendular_neighbor PRIVATE nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX)
+target_link_libraries(pendular_capillary PUBLIC pendular_contact PRIVATE nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX)
 pendular_warnings(pendular_capillary)

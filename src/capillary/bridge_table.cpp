@@ -207,60 +207,49 @@ BridgeTable BridgeTable::build(const BridgeTableSpec& spec) {
 }
 
 BridgeTable BridgeTable::load_or_build(const BridgeTableSpec& spec, const std::string& cache_dir) {
-    const std::string k = key(spec);
-    const std::string stem =
-        (std::filesystem::path(cache_dir) / fmt::format("bridge_table_{:016x}", fnv1a(k))).string();
-    const std::string bin = stem + ".bin", meta = stem + ".json";
-    // Try the cache: the metadata must carry the identical key and the data the right size.
-    BridgeTable cached;
-    if (detail::read_table_cache(bin, meta, k, [&](const nlohmann::json& j, std::istream& data) {
-            BridgeTable& t = cached;
-            t.layout(spec, j.at("step").get<double>());
-            t.nr_ = j.at("ratio_nodes").get<int>();
-            t.ns_ = j.at("suction_nodes").get<int>();
-            t.js0_ = j.at("ln_s_first_node").get<int>();
-            t.nodes_.assign(static_cast<std::size_t>(t.nr_ * t.ns_), Node{});
-            if (!detail::read_nodes(data, t.nodes_)) return false;
-            const auto& e = j.at("error_bound");
-            t.bound_.force = e.at("force").get<double>();
-            t.bound_.volume = e.at("volume").get<double>();
-            t.bound_.rupture = e.at("rupture").get<double>();
-            t.bound_.force_last_percent = e.at("force_last_percent").get<double>();
-            t.bound_.volume_last_percent = e.at("volume_last_percent").get<double>();
-            t.bound_.safety = e.at("safety").get<double>();
-            t.bound_.checks = e.at("checks").get<int>();
-            return true;
-        })) {
-        cached.cache_file_ = bin;
-        return cached;
-    }
-    BridgeTable t = build(spec);
-    nlohmann::json j;
-    j["key"] = k;
-    j["format_version"] = table_format_version;
-    j["theta_deg"] = rad_to_deg(spec.theta);
-    j["step"] = t.h_;
-    j["ratio_nodes"] = t.nr_;
-    j["suction_nodes"] = t.ns_;
-    j["ln_s_first_node"] = t.js0_;
-    j["ratio_range"] = {1.0, t.ratio_max()};
-    j["suction_range"] = {t.suction_min(), t.suction_max()};
-    j["curve_order"] = curve_order;
-    j["build_seconds"] = t.build_seconds_;
-    j["error_bound"] = {{"force", t.bound_.force},
-                        {"volume", t.bound_.volume},
-                        {"rupture", t.bound_.rupture},
-                        {"force_last_percent", t.bound_.force_last_percent},
-                        {"volume_last_percent", t.bound_.volume_last_percent},
-                        {"safety", t.bound_.safety},
-                        {"checks", t.bound_.checks},
-                        {"meaning", "relative error bounds (safety x max measured at cell "
-                                    "centres) for D <= 0.99 D_rupture; *_last_percent: max "
-                                    "measured at D = 0.9975 D_rupture"}};
-    if (detail::write_table_cache(cache_dir, stem, bin, meta, t.nodes_.data(),
-                                  t.nodes_.size() * sizeof(Node), j))
-        t.cache_file_ = bin;
-    return t;
+    const auto read = [&](BridgeTable& t, const nlohmann::json& j, std::istream& data) {
+        t.layout(spec, j.at("step").get<double>());
+        t.nr_ = j.at("ratio_nodes").get<int>();
+        t.ns_ = j.at("suction_nodes").get<int>();
+        t.js0_ = j.at("ln_s_first_node").get<int>();
+        t.nodes_.assign(static_cast<std::size_t>(t.nr_ * t.ns_), Node{});
+        if (!detail::read_nodes(data, t.nodes_)) return false;
+        const auto& e = j.at("error_bound");
+        t.bound_.force = e.at("force").get<double>();
+        t.bound_.volume = e.at("volume").get<double>();
+        t.bound_.rupture = e.at("rupture").get<double>();
+        t.bound_.force_last_percent = e.at("force_last_percent").get<double>();
+        t.bound_.volume_last_percent = e.at("volume_last_percent").get<double>();
+        t.bound_.safety = e.at("safety").get<double>();
+        t.bound_.checks = e.at("checks").get<int>();
+        return true;
+    };
+    const auto describe = [&](const BridgeTable& t) {
+        nlohmann::json j;
+        j["theta_deg"] = rad_to_deg(spec.theta);
+        j["step"] = t.h_;
+        j["ratio_nodes"] = t.nr_;
+        j["suction_nodes"] = t.ns_;
+        j["ln_s_first_node"] = t.js0_;
+        j["ratio_range"] = {1.0, t.ratio_max()};
+        j["suction_range"] = {t.suction_min(), t.suction_max()};
+        j["curve_order"] = curve_order;
+        j["build_seconds"] = t.build_seconds_;
+        j["error_bound"] = {{"force", t.bound_.force},
+                            {"volume", t.bound_.volume},
+                            {"rupture", t.bound_.rupture},
+                            {"force_last_percent", t.bound_.force_last_percent},
+                            {"volume_last_percent", t.bound_.volume_last_percent},
+                            {"safety", t.bound_.safety},
+                            {"checks", t.bound_.checks},
+                            {"meaning", "relative error bounds (safety x max measured at cell "
+                                        "centres) for D <= 0.99 D_rupture; *_last_percent: max "
+                                        "measured at D = 0.9975 D_rupture"}};
+        return detail::CacheImage{j, t.nodes_.data(), t.nodes_.size() * sizeof(Node)};
+    };
+    return detail::load_or_build(
+        BridgeTable{}, &BridgeTable::cache_file_, key(spec), cache_dir, "bridge_table",
+        table_format_version, read, [&] { return build(spec); }, describe);
 }
 
 } // namespace pendular::capillary

@@ -15,8 +15,8 @@
 /// ruptures in the pair's own slot; a serial pass in pair order then allocates and frees law
 /// states, so the result is the same for any thread count.
 #include "capillary/bridge_law.hpp"
+#include "contact/force_pass.hpp"
 #include "core/thread_balance.hpp"
-#include "neighbor/force_pass.hpp"
 
 #include <algorithm>
 #include <array>

@@ -90,4 +90,39 @@ template <class Node> bool read_nodes(std::istream& in, std::vector<Node>& nodes
     return in.gcount() == bytes && in.peek() == std::char_traits<char>::eof();
 }
 
+/// What a table gives the cache: its description (the key and format version are added) and
+/// its nodes as raw bytes.
+struct CacheImage {
+    nlohmann::json meta;
+    const void* data;
+    std::size_t bytes;
+};
+
+/// The cache protocol both bridge tables share. The table for `key` lives in `cache_dir` as
+/// `<prefix>_<hash of key>.bin` (nodes) and `.json` (description, error bound). The cached
+/// table is used when its description carries the identical key and `read(table, meta, data)`
+/// accepts the rest; otherwise `build()` makes it and `describe(table)` gives what is written.
+/// `cache_file` (the table's member) is set to the file it came from or went to.
+template <class Table, class Read, class Build, class Describe>
+Table load_or_build(Table cached, std::string Table::*cache_file, const std::string& key,
+                    const std::string& cache_dir, const char* prefix, int format_version,
+                    Read&& read, Build&& build, Describe&& describe) {
+    const std::string stem =
+        (std::filesystem::path(cache_dir) / fmt::format("{}_{:016x}", prefix, fnv1a(key))).string();
+    const std::string bin = stem + ".bin", meta = stem + ".json";
+    if (read_table_cache(bin, meta, key, [&](const nlohmann::json& j, std::istream& data) {
+            return read(cached, j, data);
+        })) {
+        cached.*cache_file = bin;
+        return cached;
+    }
+    Table t = build();
+    CacheImage image = describe(t);
+    image.meta["key"] = key;
+    image.meta["format_version"] = format_version;
+    if (write_table_cache(cache_dir, stem, bin, meta, image.data, image.bytes, image.meta))
+        t.*cache_file = bin;
+    return t;
+}
+
 } // namespace pendular::capillary::detail

@@ -253,72 +253,62 @@ VolumeBridgeTable VolumeBridgeTable::build(const VolumeTableSpec& spec) {
 
 VolumeBridgeTable VolumeBridgeTable::load_or_build(const VolumeTableSpec& spec,
                                                    const std::string& cache_dir) {
-    const std::string k = key(spec);
-    const std::string stem =
-        (std::filesystem::path(cache_dir) / fmt::format("volume_table_{:016x}", fnv1a(k))).string();
-    const std::string bin = stem + ".bin", meta = stem + ".json";
-    VolumeBridgeTable cached;
-    if (detail::read_table_cache(bin, meta, k, [&](const nlohmann::json& j, std::istream& data) {
-            VolumeBridgeTable& t = cached;
-            t.layout(spec, j.at("ratio_step").get<double>(), j.at("volume_step").get<double>());
-            t.nr_ = j.at("ratio_nodes").get<int>();
-            t.nv_ = j.at("volume_nodes").get<int>();
-            t.lv0_ = j.at("ln_v_first_node").get<double>();
-            t.nodes_.assign(static_cast<std::size_t>(t.nr_ * t.nv_), Node{});
-            if (!detail::read_nodes(data, t.nodes_)) return false;
-            const auto& e = j.at("error_bound");
-            t.bound_.force = e.at("force").get<double>();
-            t.bound_.suction = e.at("suction").get<double>();
-            t.bound_.force_interpolation = e.at("force_interpolation").get<double>();
-            t.bound_.rupture = e.at("rupture").get<double>();
-            t.bound_.force_last_percent = e.at("force_last_percent").get<double>();
-            t.bound_.safety = e.at("safety").get<double>();
-            t.bound_.checks = e.at("checks").get<int>();
-            for (const auto& row : e.at("force_by_volume"))
-                t.bound_.force_by_volume.push_back(row.at("force").get<double>());
-            return true;
-        })) {
-        cached.cache_file_ = bin;
-        return cached;
-    }
-    VolumeBridgeTable t = build(spec);
-    nlohmann::json j;
-    j["key"] = k;
-    j["format_version"] = table_format_version;
-    j["theta_deg"] = rad_to_deg(spec.theta);
-    j["ratio_step"] = t.hr_;
-    j["volume_step"] = t.hv_;
-    j["ratio_nodes"] = t.nr_;
-    j["volume_nodes"] = t.nv_;
-    j["ln_v_first_node"] = t.lv0_;
-    j["ratio_range"] = {1.0, t.ratio_max()};
-    j["volume_range_R1_cubed"] = {t.volume_min(), t.volume_max()};
-    j["curve_order"] = curve_order;
-    j["build_seconds"] = t.build_seconds_;
-    nlohmann::json by_volume = nlohmann::json::array();
-    for (std::size_t c = 0; c < t.bound_.force_by_volume.size(); ++c)
-        by_volume.push_back(nlohmann::json{
-            {"volume_R1_cubed", std::exp(t.lv0_ + (static_cast<double>(c) + 0.5) * t.hv_)},
-            {"force", t.bound_.force_by_volume[c]}});
-    j["error_bound"] = {
-        {"force", t.bound_.force},
-        {"force_interpolation", t.bound_.force_interpolation},
-        {"suction", t.bound_.suction},
-        {"rupture", t.bound_.rupture},
-        {"force_last_percent", t.bound_.force_last_percent},
-        {"safety", t.bound_.safety},
-        {"checks", t.bound_.checks},
-        {"force_by_volume", by_volume},
-        {"meaning", "relative error bounds (safety x max measured at cell centres against "
-                    "direct constant-volume solves) for D <= 0.99 D_rupture; suction: "
-                    "absolute error over the curve's largest |suction|; force_last_percent: "
-                    "max measured at D = 0.9975 D_rupture; force_interpolation: the table's part "
-                    "(table curve vs the curve fitted to direct solves), which sets the grid; "
-                    "force_by_volume: the force bound per volume cell (centre V/R1^3)"}};
-    if (detail::write_table_cache(cache_dir, stem, bin, meta, t.nodes_.data(),
-                                  t.nodes_.size() * sizeof(Node), j))
-        t.cache_file_ = bin;
-    return t;
+    const auto read = [&](VolumeBridgeTable& t, const nlohmann::json& j, std::istream& data) {
+        t.layout(spec, j.at("ratio_step").get<double>(), j.at("volume_step").get<double>());
+        t.nr_ = j.at("ratio_nodes").get<int>();
+        t.nv_ = j.at("volume_nodes").get<int>();
+        t.lv0_ = j.at("ln_v_first_node").get<double>();
+        t.nodes_.assign(static_cast<std::size_t>(t.nr_ * t.nv_), Node{});
+        if (!detail::read_nodes(data, t.nodes_)) return false;
+        const auto& e = j.at("error_bound");
+        t.bound_.force = e.at("force").get<double>();
+        t.bound_.suction = e.at("suction").get<double>();
+        t.bound_.force_interpolation = e.at("force_interpolation").get<double>();
+        t.bound_.rupture = e.at("rupture").get<double>();
+        t.bound_.force_last_percent = e.at("force_last_percent").get<double>();
+        t.bound_.safety = e.at("safety").get<double>();
+        t.bound_.checks = e.at("checks").get<int>();
+        for (const auto& row : e.at("force_by_volume"))
+            t.bound_.force_by_volume.push_back(row.at("force").get<double>());
+        return true;
+    };
+    const auto describe = [&](const VolumeBridgeTable& t) {
+        nlohmann::json j;
+        j["theta_deg"] = rad_to_deg(spec.theta);
+        j["ratio_step"] = t.hr_;
+        j["volume_step"] = t.hv_;
+        j["ratio_nodes"] = t.nr_;
+        j["volume_nodes"] = t.nv_;
+        j["ln_v_first_node"] = t.lv0_;
+        j["ratio_range"] = {1.0, t.ratio_max()};
+        j["volume_range_R1_cubed"] = {t.volume_min(), t.volume_max()};
+        j["curve_order"] = curve_order;
+        j["build_seconds"] = t.build_seconds_;
+        nlohmann::json by_volume = nlohmann::json::array();
+        for (std::size_t c = 0; c < t.bound_.force_by_volume.size(); ++c)
+            by_volume.push_back(nlohmann::json{
+                {"volume_R1_cubed", std::exp(t.lv0_ + (static_cast<double>(c) + 0.5) * t.hv_)},
+                {"force", t.bound_.force_by_volume[c]}});
+        j["error_bound"] = {
+            {"force", t.bound_.force},
+            {"force_interpolation", t.bound_.force_interpolation},
+            {"suction", t.bound_.suction},
+            {"rupture", t.bound_.rupture},
+            {"force_last_percent", t.bound_.force_last_percent},
+            {"safety", t.bound_.safety},
+            {"checks", t.bound_.checks},
+            {"force_by_volume", by_volume},
+            {"meaning", "relative error bounds (safety x max measured at cell centres against "
+                        "direct constant-volume solves) for D <= 0.99 D_rupture; suction: "
+                        "absolute error over the curve's largest |suction|; force_last_percent: "
+                        "max measured at D = 0.9975 D_rupture; force_interpolation: the table's "
+                        "part (table curve vs the curve fitted to direct solves), which sets the "
+                        "grid; force_by_volume: the force bound per volume cell (centre V/R1^3)"}};
+        return detail::CacheImage{j, t.nodes_.data(), t.nodes_.size() * sizeof(Node)};
+    };
+    return detail::load_or_build(
+        VolumeBridgeTable{}, &VolumeBridgeTable::cache_file_, key(spec), cache_dir, "volume_table",
+        table_format_version, read, [&] { return build(spec); }, describe);
 }
 
 } // namespace pendular::capillary

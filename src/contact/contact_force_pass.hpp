@@ -1,7 +1,7 @@
 #pragma once
 /// ContactForcePass: the ForcePass of a contact law (always the first pass of a step).
 #include "contact/contact_params.hpp"
-#include "neighbor/force_pass.hpp"
+#include "contact/force_pass.hpp"
 
 #include <cstddef>
 #include <functional>

@@ -5,10 +5,7 @@ add_library(pendular_drivers STATIC
   stages.cpp
   strain_rate_control.cpp
   protocol.cpp
-  packing_file.cpp
-  experiment.cpp
   wetting.cpp
-  run_state.cpp
 )
 target_link_libraries(pendular_drivers PUBLIC pendular_contact pendular_capillary)
 pendular_warnings(pendular_drivers)

@@ -51,7 +51,7 @@ RunEnd Protocol::advance(Simulation& sim, const RunControl& control, ProtocolCur
             cursor.first_step = sim.step;
         }
         const long first = cursor.first_step;
-        const bool loading = stage->name() == "triaxial";
+        const bool loading = stage->kind() == StageKind::triaxial;
         bool finished = false;
         while (!finished) {
             if (max_steps >= 0 && sim.step - step0 >= max_steps) {
@@ -73,7 +73,7 @@ RunEnd Protocol::advance(Simulation& sim, const RunControl& control, ProtocolCur
                 if (loading)
                     stats.max_unbalanced_shear = std::max(stats.max_unbalanced_shear, c.unbalanced);
                 finished = stage->check(sim, c);
-                if (control.fixed_dt <= 0.0 && stage->name() == "growth")
+                if (control.fixed_dt <= 0.0 && stage->kind() == StageKind::growth)
                     choose_time_step(sim, control);
                 if (!finished && done_steps >= control.max_stage_steps)
                     throw NumericalError(fmt::format(

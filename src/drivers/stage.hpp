@@ -7,6 +7,32 @@
 
 namespace pendular {
 
+/// What a stage does: the runner, the recorder and the outputs decide by kind, never by name.
+enum class StageKind {
+    growth,    ///< radius growth to the compaction stress
+    friction,  ///< friction switch at constant stress
+    wetting,   ///< bridges created, equilibrium at constant stress
+    isotropic, ///< isotropic compression to the confining pressure
+    triaxial,  ///< triaxial compression (the shearing stage)
+};
+
+/// Label of a stage kind, written in the series' `stage` column ("growth", "triaxial", ...).
+inline const char* stage_label(StageKind kind) {
+    switch (kind) {
+    case StageKind::growth:
+        return "growth";
+    case StageKind::friction:
+        return "friction";
+    case StageKind::wetting:
+        return "wetting";
+    case StageKind::isotropic:
+        return "isotropic";
+    case StageKind::triaxial:
+        return "triaxial";
+    }
+    return "?";
+}
+
 /// Quantities the runner measures every check interval and hands to the stage.
 struct StageCheck {
     double unbalanced = 0.0; ///< unbalanced force (-)
@@ -17,8 +43,10 @@ struct StageCheck {
 class Stage {
 public:
     virtual ~Stage() = default;
-    /// Short name written in the series' `stage` column.
-    virtual std::string name() const = 0;
+    /// What this stage does.
+    virtual StageKind kind() const = 0;
+    /// Its label, written in the series' `stage` column.
+    std::string name() const { return stage_label(kind()); }
     /// Sets controls (wall modes, friction) at the start of the stage.
     virtual void begin(Simulation&) {}
     /// Adjusts controls before each step (e.g. wall velocities, radius growth).

@@ -13,7 +13,7 @@ class RadiusGrowth final : public Stage {
 public:
     RadiusGrowth(double target, double friction_deg, double unbalanced_tol, double stress_tol)
         : target_(target), friction_(friction_deg), tol_(unbalanced_tol), stress_tol_(stress_tol) {}
-    std::string name() const override { return "growth"; }
+    StageKind kind() const override { return StageKind::growth; }
     void begin(Simulation& sim) override;
     void advance(Simulation& sim) override;
     bool check(Simulation& sim, const StageCheck& c) override;
@@ -33,18 +33,19 @@ private:
 /// tolerance (the friction switch, and isotropic compression to the confining pressure).
 class StressHold final : public Stage {
 public:
-    StressHold(std::string name, double target, double friction_deg, double unbalanced_tol,
+    /// `kind` is StageKind::friction or StageKind::isotropic.
+    StressHold(StageKind kind, double target, double friction_deg, double unbalanced_tol,
                double stress_tol)
-        : name_(std::move(name)), target_(target), friction_(friction_deg), tol_(unbalanced_tol),
+        : kind_(kind), target_(target), friction_(friction_deg), tol_(unbalanced_tol),
           stress_tol_(stress_tol) {}
-    std::string name() const override { return name_; }
+    StageKind kind() const override { return kind_; }
     void begin(Simulation& sim) override;
     bool check(Simulation& sim, const StageCheck& c) override;
     std::string target() const override;
     std::string state(const Simulation& sim) const override;
 
 private:
-    std::string name_;
+    StageKind kind_;
     double target_, friction_, tol_, stress_tol_;
 };
 
@@ -55,7 +56,7 @@ class TriaxialCompression final : public Stage {
 public:
     TriaxialCompression(double confining, double rate, double final_strain, double unbalanced_tol)
         : confining_(confining), fixed_rate_(rate), final_(final_strain), tol_(unbalanced_tol) {}
-    std::string name() const override { return "triaxial"; }
+    StageKind kind() const override { return StageKind::triaxial; }
     void begin(Simulation& sim) override;
     void advance(Simulation& sim) override;
     bool check(Simulation& sim, const StageCheck& c) override;

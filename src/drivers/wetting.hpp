@@ -15,7 +15,7 @@ public:
             double unbalanced_tol, double stress_tol)
         : spec_(std::move(spec)), creation_gap_(creation_gap), stress_(stress),
           tol_(unbalanced_tol), stress_tol_(stress_tol) {}
-    std::string name() const override { return "wetting"; }
+    StageKind kind() const override { return StageKind::wetting; }
     void begin(Simulation& sim) override;
     void advance(Simulation& sim) override;
     bool check(Simulation& sim, const StageCheck& c) override;

@@ -4,16 +4,14 @@ add_library(pendular_io STATIC
   dem_fields.cpp
   dem_scenario.cpp
   series_writer.cpp
-  run_recorder.cpp
   fabric_writer.cpp
   vtk_writer.cpp
   checkpoint_file.cpp
-  dem_runner.cpp
-  # Chang-Hicher model (issue 5)
+  run_state.cpp
+  packing_file.cpp
   model_scenario.cpp
   model_output.cpp
   dem_output.cpp
 )
 target_link_libraries(pendular_io PUBLIC pendular_analysis pendular_model tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
 pendular_warnings(pendular_io)
-target_compile_definitions(pendular_io PRIVATE PENDULAR_VERSION_STRING="${PROJECT_VERSION}")

@@ -57,8 +57,8 @@ CsvTable read_csv(const std::filesystem::path& path) {
     return t;
 }
 
-DemRun read_dem_run(const std::filesystem::path& dir) {
-    DemRun run;
+model::DemCurves read_dem_run(const std::filesystem::path& dir) {
+    model::DemCurves run;
     run.dir = dir;
     run.name = std::filesystem::path(dir).lexically_normal().filename().string();
     if (run.name.empty()) run.name = std::filesystem::path(dir).parent_path().filename().string();

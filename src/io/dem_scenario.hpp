@@ -1,7 +1,7 @@
 #pragma once
 /// The DEM scenario: every `pendular run` parameter declared once, and the conversion of
 /// validated Parameters into a DemConfig.
-#include "drivers/experiment.hpp"
+#include "drivers/dem_config.hpp"
 #include "io/parameters.hpp"
 
 #include <vector>

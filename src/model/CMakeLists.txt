@@ -1,4 +1,4 @@
-# Chang-Hicher microstructural model (issue 5): depends on pendular_core only.
+# Chang-Hicher microstructural model: depends on pendular_core only.
 add_library(pendular_model STATIC
   model_config.cpp
   quadrature.cpp
@@ -9,6 +9,7 @@ add_library(pendular_model STATIC
   assembly.cpp
   loading_path.cpp
   calibration.cpp
+  dem_comparison.cpp
 )
 target_link_libraries(pendular_model PUBLIC pendular_core)
 pendular_warnings(pendular_model)

@@ -1,5 +1,5 @@
 #pragma once
-/// Calibration of the model on triaxial curves (issue 5 point 3): Levenberg-Marquardt least
+/// Calibration of the model on triaxial curves: Levenberg-Marquardt least
 /// squares on q(eps_axial) and eps_vol(eps_axial) of one or more tests (the paper's own
 /// procedure, plastic parameters from the DEM curves). Hand-written LM with forward
 /// finite-difference Jacobian, in transformed variables (log for positive parameters).

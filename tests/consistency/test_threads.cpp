@@ -1,8 +1,8 @@
 // Results are bitwise identical for 1 and 2 OpenMP threads (each pair writes its own slot;
 // spheres gather their pairs in a fixed order).
 #include "contact/wall_contact.hpp"
-#include "drivers/experiment.hpp"
 #include "drivers/stages.hpp"
+#include "run/experiment.hpp"
 
 #include <cstring>
 #include <gtest/gtest.h>

@@ -2,8 +2,8 @@
 /// bridge solve. Prints "ok" when everything behaves.
 #include "capillary/bridge_model_registry.hpp"
 #include "core/error.hpp"
-#include "drivers/experiment.hpp"
 #include "io/dem_scenario.hpp"
+#include "run/experiment.hpp"
 
 #include <iostream>
 

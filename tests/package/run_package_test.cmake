@@ -9,7 +9,7 @@ function(step)
   set(step_output "${out}" PARENT_SCOPE)
 endfunction()
 step(${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${WORK_DIR}/prefix)
-foreach(f bin/pendular include/pendular/io/dem_runner.hpp lib/libpendular_core.a
+foreach(f bin/pendular include/pendular/run/dem_runner.hpp lib/libpendular_core.a
           lib/cmake/pendular/pendularConfig.cmake
           share/pendular/python/pendular_figures/run_figures.py)
   if(NOT EXISTS ${WORK_DIR}/prefix/${f})

@@ -3,9 +3,9 @@
 /// bit for bit (with the capillary pass, so bridges, slots and law states are covered).
 #include "core/archive.hpp"
 #include "core/error.hpp"
-#include "drivers/run_state.hpp"
 #include "io/checkpoint_file.hpp"
-#include "io/dem_runner.hpp"
+#include "io/run_state.hpp"
+#include "run/dem_runner.hpp"
 
 #include <filesystem>
 #include <fstream>

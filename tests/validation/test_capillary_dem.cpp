@@ -5,7 +5,7 @@
 #include "capillary/capillary_pass.hpp"
 #include "core/error.hpp"
 #include "drivers/equilibrium.hpp"
-#include "drivers/experiment.hpp"
+#include "run/experiment.hpp"
 #include "support/dem_fixtures.hpp"
 
 #include <gtest/gtest.h>

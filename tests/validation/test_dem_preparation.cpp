@@ -2,8 +2,8 @@
 // equilibrium; in that state the wall stress equals the Love-Weber contact stress.
 #include "analysis/record.hpp"
 #include "drivers/equilibrium.hpp"
-#include "drivers/experiment.hpp"
 #include "drivers/stages.hpp"
+#include "run/experiment.hpp"
 
 #include <gtest/gtest.h>
 

@@ -3,8 +3,8 @@
 // strain within the scatter of a 150-sphere sample (both runs start from one prepared sample).
 #include "analysis/record.hpp"
 #include "drivers/equilibrium.hpp"
-#include "drivers/experiment.hpp"
-#include "drivers/packing_file.hpp"
+#include "io/packing_file.hpp"
+#include "run/experiment.hpp"
 
 #include <cmath>
 #include <gtest/gtest.h>
@@ -51,7 +51,7 @@ Curve shear(bool scaling) {
     int n = 0;
     rc.on_record = [&](const Simulation& s, const Stage& stage, bool) {
         const double eps = stage.axial_strain(s);
-        if (stage.name() == "triaxial" && eps >= 0.01) {
+        if (stage.kind() == StageKind::triaxial && eps >= 0.01) {
             out.q_mean +=
                 s.walls.axis_stress(1) - 0.5 * (s.walls.axis_stress(0) + s.walls.axis_stress(2));
             ++n;

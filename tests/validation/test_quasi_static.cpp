@@ -10,8 +10,8 @@
 // (docs/decisions/adaptive-strain-rate.md). The former control (band [0.4, 0.7], braking hard
 // only above the tolerance) fails on this dry sample: median 0.42, 90th percentile 0.74.
 #include "drivers/equilibrium.hpp"
-#include "drivers/experiment.hpp"
 #include "drivers/stages.hpp"
+#include "run/experiment.hpp"
 
 #include <algorithm>
 #include <gtest/gtest.h>
@@ -35,7 +35,7 @@ void expect_quasi_static(const std::string& mode) {
     rc.record_every = rc.check_every; // a record after every check: the checks' unbalanced force
     std::vector<double> shear;
     rc.on_record = [&](const Simulation& s, const Stage& stage, bool) {
-        if (stage.name() == "triaxial") shear.push_back(unbalanced_force(s));
+        if (stage.kind() == StageKind::triaxial) shear.push_back(unbalanced_force(s));
     };
     protocol.run(sim, rc);
     const auto* triaxial = dynamic_cast<const TriaxialCompression*>(protocol.stages().back().get());

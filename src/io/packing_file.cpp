@@ -1,4 +1,4 @@
-#include "drivers/packing_file.hpp"
+#include "io/packing_file.hpp"
 
 #include "core/error.hpp"
 #include "drivers/sample_generator.hpp"

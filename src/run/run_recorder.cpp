@@ -1,4 +1,4 @@
-#include "io/run_recorder.hpp"
+#include "run/run_recorder.hpp"
 
 #include "analysis/meniscus_fusion.hpp"
 #include "core/error.hpp"
@@ -22,7 +22,7 @@ RunRecorder::RunRecorder(const std::filesystem::path& outdir, const OutputConfig
 }
 
 void RunRecorder::on_record(const Simulation& sim, const Stage& stage, bool stage_end) {
-    const bool loading = stage.name() == "triaxial";
+    const bool loading = stage.kind() == StageKind::triaxial;
     const double eps = stage.axial_strain(sim);
     bool write = stage_end || last_step_written_ < 0;
     if (output_.every > 0) {

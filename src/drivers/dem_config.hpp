@@ -1,11 +1,9 @@
 #pragma once
-/// The paper's DEM experiment as a plain configuration, and the builders that turn it into a
-/// Simulation and its Protocol (spec sections 1-5). No file or string parsing here: the
-/// scenario reader (io/dem_scenario) fills this struct.
+/// The paper's DEM experiment as a plain configuration (spec sections 1-5). No file or string
+/// parsing here: the scenario reader (io/dem_scenario) fills this struct, and the run layer
+/// (run/experiment) turns it into a Simulation and its Protocol.
 #include "contact/contact_params.hpp"
-#include "drivers/protocol.hpp"
 #include "drivers/sample_generator.hpp"
-#include "drivers/simulation.hpp"
 
 #include <string>
 #include <vector>
@@ -43,16 +41,5 @@ struct DemConfig {
     long max_stage_steps = 20000000;
     int check_every = 50; ///< steps between checks (-)
 };
-
-/// Builds the sample (generated or loaded), the walls, the laws and the numerics.
-Simulation build_simulation(const DemConfig& config);
-
-/// The stages: growth (unless a packing was loaded), friction switch at the compaction stress,
-/// wetting (unless capillary_mode is "dry"), isotropic compression to the confining pressure,
-/// triaxial compression.
-Protocol build_protocol(const DemConfig& config);
-
-/// RunControl filled from the configuration's numerics.
-RunControl make_run_control(const DemConfig& config);
 
 } // namespace pendular

@@ -1,10 +1,10 @@
-#include "io/dem_runner.hpp"
+#include "run/dem_runner.hpp"
 
 #include "core/error.hpp"
-#include "drivers/packing_file.hpp"
-#include "drivers/run_state.hpp"
 #include "drivers/stages.hpp"
 #include "io/checkpoint_file.hpp"
+#include "io/packing_file.hpp"
+#include "io/run_state.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -73,8 +73,8 @@ void DemRunner::setup(bool resume) {
     if (output_.vtk_every > 0) vtk_.emplace(outdir_);
     control_.on_record = [this](const Simulation& s, const Stage& stage, bool end) {
         recorder_->on_record(s, stage, end);
-        if (!packing_written_ && !output_.packing_file.empty() && stage.name() == "isotropic" &&
-            end) {
+        if (!packing_written_ && !output_.packing_file.empty() &&
+            stage.kind() == StageKind::isotropic && end) {
             write_packing(output_.packing_file, s.particles, s.walls);
             packing_written_ = true;
         }

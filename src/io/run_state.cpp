@@ -1,4 +1,4 @@
-#include "drivers/run_state.hpp"
+#include "io/run_state.hpp"
 
 #include <fmt/format.h>
 

@@ -1,9 +1,9 @@
-#include "drivers/experiment.hpp"
+#include "run/experiment.hpp"
 
 #include "contact/registry.hpp"
-#include "drivers/packing_file.hpp"
 #include "drivers/stages.hpp"
 #include "drivers/wetting.hpp"
+#include "io/packing_file.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -51,7 +51,7 @@ Protocol build_protocol(const DemConfig& c) {
     if (c.packing_file.empty())
         protocol.add(std::make_unique<RadiusGrowth>(c.compaction_stress, c.compaction_friction,
                                                     c.unbalanced_tolerance, c.stress_tolerance));
-    protocol.add(std::make_unique<StressHold>("friction", c.compaction_stress,
+    protocol.add(std::make_unique<StressHold>(StageKind::friction, c.compaction_stress,
                                               c.contact.friction_angle, c.unbalanced_tolerance,
                                               c.stress_tolerance));
     if (c.capillary_mode != "dry") {
@@ -72,7 +72,7 @@ Protocol build_protocol(const DemConfig& c) {
         protocol.add(std::make_unique<Wetting>(spec, c.creation_gap, c.compaction_stress,
                                                c.unbalanced_tolerance, c.stress_tolerance));
     }
-    protocol.add(std::make_unique<StressHold>("isotropic", c.confining_pressure,
+    protocol.add(std::make_unique<StressHold>(StageKind::isotropic, c.confining_pressure,
                                               c.contact.friction_angle, c.unbalanced_tolerance,
                                               c.stress_tolerance));
     protocol.add(std::make_unique<TriaxialCompression>(

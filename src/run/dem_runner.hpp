@@ -3,10 +3,10 @@
 /// module. Owns the simulation, its protocol and every output of OUTDIR (series.csv,
 /// summary.json, scenario.resolved.toml, fabric/, ParaView files, checkpoints); runs stage by
 /// stage or N steps at a time; writes periodic checkpoints and resumes from them bit for bit.
-#include "drivers/experiment.hpp"
 #include "io/dem_scenario.hpp"
-#include "io/run_recorder.hpp"
 #include "io/vtk_writer.hpp"
+#include "run/experiment.hpp"
+#include "run/run_recorder.hpp"
 
 #include <atomic>
 #include <filesystem>

@@ -1,0 +1,21 @@
+#pragma once
+/// The builders that turn a DemConfig into a Simulation (the sample generated or loaded from a
+/// packing file, walls, laws, numerics) and its Protocol (the paper's stages).
+#include "drivers/dem_config.hpp"
+#include "drivers/protocol.hpp"
+#include "drivers/simulation.hpp"
+
+namespace pendular {
+
+/// Builds the sample (generated or loaded), the walls, the laws and the numerics.
+Simulation build_simulation(const DemConfig& config);
+
+/// The stages: growth (unless a packing was loaded), friction switch at the compaction stress,
+/// wetting (unless capillary_mode is "dry"), isotropic compression to the confining pressure,
+/// triaxial compression.
+Protocol build_protocol(const DemConfig& config);
+
+/// RunControl filled from the configuration's numerics.
+RunControl make_run_control(const DemConfig& config);
+
+} // namespace pendular
