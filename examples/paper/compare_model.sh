@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Model against the DEM (issue 5 point 4; the paper's figs. 11-14).
+# Model against the DEM (the paper's figs. 11-14).
 # Usage: examples/paper/compare_model.sh DEM_DRY_15 DEM_DRY_30 DEM_DRY_60 [DEM_WET ...]
 #   each argument a `pendular run -o OUTDIR` folder (capillary.mode read from its
 #   scenario.resolved.toml). Calibrates the model on the dry runs, then runs the model on the
