@@ -6,7 +6,7 @@ add_executable(bench_dem_step bench_dem_step.cpp)
 target_link_libraries(bench_dem_step PRIVATE pendular_drivers benchmark::benchmark)
 pendular_warnings(bench_dem_step)
 
-# ---- capillary (issue 3) ----
+# ---- capillary ----
 add_executable(bench_capillary bench_capillary.cpp)
 target_link_libraries(bench_capillary PRIVATE pendular_capillary benchmark::benchmark)
 pendular_warnings(bench_capillary)
@@ -17,7 +17,7 @@ add_executable(capillary_approximations capillary_approximations.cpp)
 target_link_libraries(capillary_approximations PRIVATE pendular_capillary)
 pendular_warnings(capillary_approximations)
 
-# Chang-Hicher model (issue 5): wall time of one triaxial and of a calibration.
+# Chang-Hicher model: wall time of one triaxial and of a calibration.
 add_executable(bench_model bench_model.cpp)
 target_link_libraries(bench_model PRIVATE pendular_model benchmark::benchmark)
 pendular_warnings(bench_model)

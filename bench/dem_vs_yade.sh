@@ -9,6 +9,8 @@
 # The machine's speed drifts from minute to minute, so both programs are timed ROUNDS times
 # (default 3), alternately; each round gives a ratio and the script prints their median.
 # Installs Debian's yade if missing (benchmark peer only: never a build or test dependency).
+# PENDULAR_BUILD=DIR runs the binaries of an existing build in DIR and builds nothing
+# (default: build/, built first by scripts/build.sh). The last line printed is JSON.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 packing=${1:--}
@@ -19,13 +21,14 @@ if ! command -v yade >/dev/null; then
   echo "installing Debian's yade (benchmark peer)..." >&2
   DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends yade >/dev/null
 fi
-bash scripts/build.sh
+if [[ -z "${PENDULAR_BUILD:-}" ]]; then bash scripts/build.sh; fi
+build=${PENDULAR_BUILD:-build}
 if [ "$packing" = "-" ]; then
   packing=build/bench-data/packing_10000.txt
   if [ ! -s "$packing" ]; then
     echo "preparing the 10 000-sphere sample (once)..." >&2
     mkdir -p build/bench-data
-    ./build/apps/pendular/pendular run examples/paper/prepare.toml -o build/bench-data/prepare \
+    "$build/apps/pendular/pendular" run examples/paper/prepare.toml -o build/bench-data/prepare \
       --threads "$threads" --quiet --no-figures --set output.packing_file="$packing" >/dev/null
   fi
 fi
@@ -33,7 +36,7 @@ results=()
 for round in $(seq "$rounds"); do
   # The time step both programs use: pendular's default (0.5 of the critical step).
   ours=$(PENDULAR_BENCH_PACKING="$packing" OMP_NUM_THREADS=$threads \
-         ./build/bench/bench_dem_step --benchmark_filter='BM_DemStep/' --benchmark_format=json \
+         "$build/bench/bench_dem_step" --benchmark_filter='BM_DemStep/' --benchmark_format=json \
          --benchmark_min_time=3)
   dt=$(echo "$ours" | /usr/bin/python3 -c 'import json,sys; print(json.load(sys.stdin)["benchmarks"][0]["dt"])')
   theirs=$(PYTHONPATH=bench PACKING="$packing" STEPS=$steps DT=$dt yade -j "$threads" -n -x bench/yade_dem_step.py 2>/dev/null | grep '^{')
@@ -56,5 +59,6 @@ print(f"{o['spheres']:.0f} spheres; ratio pendular / yade (per-step throughput):
       f"over {len(ratios)} rounds")
 print(json.dumps({"ratios": ratios, "median_ratio": statistics.median(ratios),
                   "pendular_ms_per_step": [r["ours"]["real_time"] for r in rounds],
-                  "yade_ms_per_step": [r["theirs"]["ms_per_step"] for r in rounds]}))
+                  "yade_ms_per_step": [r["theirs"]["ms_per_step"] for r in rounds],
+                  "spheres": int(o["spheres"]), "threads": int(t["threads"])}))
 PY
