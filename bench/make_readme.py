@@ -180,7 +180,14 @@ def main():
     lines += ["| " + " | ".join(new.get(k) or old[k]) + " |" for k in order]
     mode = "QUICK=1 (no 100 000 spheres, no YADE)" if meta["quick"] else "full"
     note = (f"Last run: {meta['date']}, {mode}, commit `{meta['commit']}`, {meta['cpu']} "
-            f"({meta['cores']} cores).")
+            f"({meta['cores']} cores)")
+    if "load_start" in meta:
+        # Other jobs on the machine slow the 2-thread rows most (threads wait at barriers).
+        note += (f", load average {meta['load_start']:.1f} at the start and "
+                 f"{meta.get('load_end', meta['load_start']):.1f} at the end")
+    if "seconds" in meta:
+        note += f", {meta['seconds']} s in all"
+    note += "."
     with open(readme, "w") as f:
         f.write(head + BEGIN + "\n" + note + "\n\n" + "\n".join(lines) + "\n" + END + tail)
     print(f"make_readme: {len(new)} rows measured, {len(order) - len(new)} kept; {readme}")

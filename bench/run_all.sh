@@ -34,7 +34,8 @@ import datetime, json, os, sys
 cpu = next((l.split(":", 1)[1].strip() for l in open("/proc/cpuinfo")
             if l.startswith("model name")), "unknown CPU")
 json.dump({"commit": sys.argv[2], "date": datetime.date.today().isoformat(), "cpu": cpu,
-           "cores": os.cpu_count(), "quick": sys.argv[3] == "1"}, open(sys.argv[1], "w"))
+           "cores": os.cpu_count(), "quick": sys.argv[3] == "1",
+           "load_start": os.getloadavg()[0]}, open(sys.argv[1], "w"))
 PY
 
 echo "== DEM step (bench/run_dem_bench.sh)"
@@ -60,5 +61,11 @@ fi
 echo "== microstructural model (bench_model)"
 OMP_NUM_THREADS=1 "$build/bench/bench_model" --benchmark_format=json >"$BENCH_RESULTS/model.json"
 
+/usr/bin/python3 - "$BENCH_RESULTS/meta.json" "$(($(date +%s) - start))" <<'PY'
+import json, os, sys
+meta = json.load(open(sys.argv[1]))
+meta.update(load_end=os.getloadavg()[0], seconds=int(sys.argv[2]))
+json.dump(meta, open(sys.argv[1], "w"))
+PY
 echo "run_all: $(($(date +%s) - start)) s; results in $BENCH_RESULTS"
 /usr/bin/python3 bench/make_readme.py "$BENCH_RESULTS" bench/README.md
