@@ -121,6 +121,9 @@ def capillary_rows(res):
                      "1", f"{d['speedup_matched_min']:.0f}x (min) - "
                      f"{d['speedup_matched_median']:.0f}x (median)",
                      "`/usr/bin/python3 bench/bridge_vs_yade.py`"))
+        rows.append(("bridge solutions/s vs YADE's solveLiqBridge.py, ours at rtol 1e-10", "1",
+                     f"{d['speedup_min']:.0f}x (min) - {d['speedup_median']:.0f}x (median)",
+                     "`/usr/bin/python3 bench/bridge_vs_yade.py`"))
     return rows
 
 
