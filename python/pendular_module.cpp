@@ -6,6 +6,7 @@
 #include "analysis/sample_state.hpp"
 #include "analysis/stress.hpp"
 #include "capillary/bridge_model_registry.hpp"
+#include "capillary/limits.hpp"
 #include "core/error.hpp"
 #include "io/dem_runner.hpp"
 #include "io/field_spec.hpp"
@@ -402,7 +403,8 @@ may reallocate them); `branches` and `contact_forces` are computed copies.)doc")
             q.gap = gap;
             q.suction = suction;
             q.gamma = gamma;
-            q.theta = theta_deg * M_PI / 180.0;
+            capillary::require_contact_angle("theta", theta_deg);
+            q.theta = deg_to_rad(theta_deg);
             q.volume = volume;
             const capillary::BridgeState s = capillary::solve_bridge(model, q);
             py::dict d;

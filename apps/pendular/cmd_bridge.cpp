@@ -2,6 +2,7 @@
 /// volume-gap curves at a given suction, CSV + PNG like the paper's figure 2).
 #include "capillary/bridge_model_registry.hpp"
 #include "capillary/laplace_young_solver.hpp"
+#include "capillary/limits.hpp"
 #include "commands.hpp"
 #include "core/error.hpp"
 #include "core/math.hpp"
@@ -36,7 +37,9 @@ void add_common(CLI::App* sub, BridgeArgs& a) {
     sub->add_option("--r2", a.r2, "radius of the other sphere, m")->required();
     sub->add_option("--suction", a.suction, "suction du = ua - uw, Pa (> 0)");
     sub->add_option("--gamma", a.gamma, "surface tension, N/m")->capture_default_str();
-    sub->add_option("--theta", a.theta, "contact angle, deg, [0, 90)")->capture_default_str();
+    sub->add_option("--theta", a.theta,
+                    fmt::format("contact angle, deg, [0, {:g}]", capillary::contact_angle_max_deg))
+        ->capture_default_str();
     sub->add_option("--model", a.model, "exact | toroidal | willett | rabinovich")
         ->capture_default_str();
 }
@@ -48,9 +51,7 @@ capillary::BridgeQuery to_query(const BridgeArgs& a) {
     q.gap = a.gap;
     q.suction = a.suction;
     q.gamma = a.gamma;
-    if (!std::isfinite(a.theta) || a.theta < 0 || a.theta >= 90)
-        throw InputError("theta",
-                         fmt::format("contact angle must lie in [0, 90) deg, got {}", a.theta));
+    capillary::require_contact_angle("theta", a.theta);
     q.theta = deg_to_rad(a.theta);
     q.volume = a.volume;
     if (a.branch == "stable")

@@ -2,6 +2,7 @@
 #include "capillary/bridge_law.hpp"
 
 #include "capillary/laplace_young_solver.hpp"
+#include "capillary/limits.hpp"
 #include "core/error.hpp"
 #include "core/math.hpp"
 
@@ -15,10 +16,9 @@ namespace {
 
 BridgeContext validated_context(const BridgeLawSpec& spec, bool need_suction) {
     require_positive("capillary.surface_tension", spec.gamma, "N/m");
-    if (!std::isfinite(spec.theta_deg) || spec.theta_deg < 0 || spec.theta_deg >= 90)
-        throw InputError(
-            "capillary.contact_angle",
-            fmt::format("contact angle must lie in [0, 90) deg, got {}", spec.theta_deg));
+    // capillary.contact_angle was checked against the user range where it entered (the
+    // scenario); this is only the solver's precondition, for direct callers.
+    require_solver_contact_angle("theta_deg", deg_to_rad(spec.theta_deg));
     if (need_suction) require_positive("capillary.suction", spec.suction, "Pa");
     return {spec.suction, spec.gamma, deg_to_rad(spec.theta_deg), nullptr};
 }
@@ -30,10 +30,10 @@ SuctionBridgeLaw::SuctionBridgeLaw(const BridgeLawSpec& spec)
     require_positive("r_min", spec.r_min, "m");
     require_positive("r_max", spec.r_max, "m");
     if (spec.r_max < spec.r_min) throw InputError("r_max", "must be >= r_min");
-    if (spec.r_max / spec.r_min > 50)
+    if (spec.r_max / spec.r_min > radius_ratio_max)
         throw InputError("r_max", fmt::format("radius ratio r_max/r_min = {} exceeds the supported "
-                                              "range [1, 50]",
-                                              spec.r_max / spec.r_min));
+                                              "range [1, {:g}]",
+                                              spec.r_max / spec.r_min, radius_ratio_max));
     if (row_->tabulated) {
         BridgeTableSpec ts;
         ts.theta = ctx_.theta;
@@ -67,10 +67,10 @@ VolumeBridgeLaw::VolumeBridgeLaw(const BridgeLawSpec& spec)
     if (!(spec.r_max >= spec.r_min) || !std::isfinite(spec.r_max))
         throw InputError("r_max", fmt::format("must be >= r_min = {} m, got {}: {}", spec.r_min,
                                               spec.r_max, why));
-    if (spec.r_max / spec.r_min > 50)
+    if (spec.r_max / spec.r_min > radius_ratio_max)
         throw InputError("r_max", fmt::format("radius ratio r_max/r_min = {} exceeds the supported "
-                                              "range [1, 50]",
-                                              spec.r_max / spec.r_min));
+                                              "range [1, {:g}]",
+                                              spec.r_max / spec.r_min, radius_ratio_max));
     VolumeTableSpec ts;
     ts.theta = ctx_.theta;
     ts.ratio_max = spec.r_max / spec.r_min;

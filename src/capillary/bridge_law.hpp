@@ -23,9 +23,9 @@ struct BridgeLawSpec {
     std::string model = "exact"; ///< "exact" | "toroidal" | "willett" | "rabinovich"
     double suction = 1e4;        ///< du = ua - uw, Pa (suction law)
     double gamma = 0.073;        ///< surface tension, N/m
-    double theta_deg = 0;        ///< contact angle, deg, [0, 90)
+    double theta_deg = 0;        ///< contact angle, deg (solver domain: see limits.hpp)
     double r_min = 0;            ///< smallest sphere radius of the sample, m
-    double r_max = 0;            ///< largest sphere radius of the sample, m (r_max/r_min <= 50)
+    double r_max = 0;            ///< largest sphere radius, m (r_max/r_min <= radius_ratio_max)
     std::string cache_dir;       ///< table cache; "" = BridgeTable::default_cache_dir()
     double table_step = 0.2;     ///< initial grid step of the table in ln(ratio), ln(s)
     /// Volume law, exact model: range of bridge volumes the run creates, m^3. 0 = derived from

@@ -3,6 +3,7 @@
 
 #include "capillary/bridge_table.hpp"
 #include "capillary/closed_form.hpp"
+#include "capillary/limits.hpp"
 #include "capillary/volume_bridge_table.hpp"
 #include "core/error.hpp"
 #include "core/math.hpp"
@@ -258,14 +259,12 @@ BridgeState solve_bridge(const std::string& model, BridgeQuery q) {
     require_positive("r1", q.r1, "m");
     require_positive("r2", q.r2, "m");
     if (q.r1 > q.r2) std::swap(q.r1, q.r2);
-    if (q.r2 / q.r1 > 50)
-        throw InputError("r2",
-                         fmt::format("radius ratio {} exceeds the supported 50", q.r2 / q.r1));
+    if (q.r2 / q.r1 > radius_ratio_max)
+        throw InputError("r2", fmt::format("radius ratio {} exceeds the supported {:g}",
+                                           q.r2 / q.r1, radius_ratio_max));
     if (!std::isfinite(q.gap)) throw InputError("gap", "gap must be a finite number (m)");
     require_positive("gamma", q.gamma, "N/m");
-    if (!std::isfinite(q.theta) || q.theta < 0 || q.theta >= 0.5 * pi)
-        throw InputError("theta", fmt::format("contact angle must lie in [0, 90) deg, got {} deg",
-                                              rad_to_deg(q.theta)));
+    require_solver_contact_angle("theta", q.theta);
     if (q.volume != 0 || std::isnan(q.volume))
         require_positive("volume", q.volume, "m^3");
     else

@@ -73,9 +73,10 @@ std::span<const BridgeModelRow> bridge_models();
 const BridgeModelRow& find_bridge_model(std::string_view name,
                                         const std::string& field = "capillary.model");
 
-/// Validates q (InputError naming r1, r2, gap, suction, gamma, theta, volume and the range),
-/// orders the radii, and solves it with the named model. Volume control with a gap past the
-/// rupture distance is an error (the bridge cannot be at that gap with that volume).
+/// Validates q (InputError naming r1, r2, gap, suction, gamma, theta, volume and the range;
+/// theta against the solver's domain, the user range being checked where users enter it: see
+/// limits.hpp), orders the radii, and solves it with the named model. Volume control with a gap
+/// past the rupture distance is an error (the bridge cannot be at that gap with that volume).
 BridgeState solve_bridge(const std::string& model, BridgeQuery q);
 
 } // namespace pendular::capillary

@@ -1,6 +1,7 @@
 /// BridgeTable: build, interpolate, measure, cache (see bridge_table.hpp).
 #include "capillary/bridge_table.hpp"
 
+#include "capillary/limits.hpp"
 #include "capillary/table_support.hpp"
 #include "core/error.hpp"
 #include "core/math.hpp"
@@ -179,9 +180,7 @@ void BridgeTable::measure_error() {
 }
 
 BridgeTable BridgeTable::build(const BridgeTableSpec& spec) {
-    if (!std::isfinite(spec.theta) || spec.theta < 0 || spec.theta >= 0.5 * pi)
-        throw InputError("theta", fmt::format("contact angle must lie in [0, 90) deg, got {} deg",
-                                              rad_to_deg(spec.theta)));
+    require_solver_contact_angle("theta", spec.theta);
     if (!(spec.ratio_max >= 1) || !(spec.ratio_max <= 1e3))
         throw InputError("ratio_max", fmt::format("largest radius ratio must lie in [1, 1000], "
                                                   "got {}",

@@ -3,6 +3,7 @@
 #include "capillary/laplace_young_solver.hpp"
 
 #include "capillary/closed_form.hpp"
+#include "capillary/limits.hpp"
 #include "capillary/root_finding.hpp"
 #include "core/error.hpp"
 #include "core/math.hpp"
@@ -88,9 +89,7 @@ LaplaceYoungSolver::LaplaceYoungSolver(DimensionlessPair pair, SolverOptions opt
                                       std::to_string(pair.ratio));
     if (!std::isfinite(pair.suction))
         throw InputError("suction", "dimensionless suction du*R1/gamma must be finite");
-    if (!std::isfinite(pair.theta) || pair.theta < 0 || pair.theta >= 0.5 * pi)
-        throw InputError("theta", "contact angle must lie in [0, 90) deg, got " +
-                                      std::to_string(rad_to_deg(pair.theta)) + " deg");
+    require_solver_contact_angle("theta", pair.theta);
     require_positive("rtol", options.rtol);
 }
 

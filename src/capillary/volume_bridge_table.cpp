@@ -1,6 +1,7 @@
 /// VolumeBridgeTable: build, interpolate, measure, cache (see volume_bridge_table.hpp).
 #include "capillary/volume_bridge_table.hpp"
 
+#include "capillary/limits.hpp"
 #include "capillary/table_support.hpp"
 #include "core/error.hpp"
 #include "core/math.hpp"
@@ -222,13 +223,11 @@ void VolumeBridgeTable::measure_error() {
 }
 
 VolumeBridgeTable VolumeBridgeTable::build(const VolumeTableSpec& spec) {
-    if (!std::isfinite(spec.theta) || spec.theta < 0 || spec.theta >= 0.5 * pi)
-        throw InputError("theta", fmt::format("contact angle must lie in [0, 90) deg, got {} deg",
-                                              rad_to_deg(spec.theta)));
-    if (!(spec.ratio_max >= 1) || !(spec.ratio_max <= 50))
-        throw InputError("ratio_max", fmt::format("largest radius ratio must lie in [1, 50], "
+    require_solver_contact_angle("theta", spec.theta);
+    if (!(spec.ratio_max >= 1) || !(spec.ratio_max <= radius_ratio_max))
+        throw InputError("ratio_max", fmt::format("largest radius ratio must lie in [1, {:g}], "
                                                   "got {}",
-                                                  spec.ratio_max));
+                                                  radius_ratio_max, spec.ratio_max));
     require_positive("volume_min", spec.volume_min, "(V/R1^3)");
     if (!(spec.volume_max >= spec.volume_min) || !std::isfinite(spec.volume_max))
         throw InputError("volume_max", "must be finite and >= volume_min");

@@ -1,5 +1,7 @@
 #include "io/dem_scenario.hpp"
 
+#include "capillary/limits.hpp"
+
 namespace pendular::io {
 
 namespace {
@@ -30,7 +32,7 @@ const std::vector<FieldSpec>& dem_fields() {
         {"capillary.mode", T::String, "-", std::string("suction"), 0, 0, false, {"dry", "suction", "volume"}, "no water, imposed suction, or constant bridge volumes"},
         {"capillary.suction", T::Real, "Pa", 1e4, 0, 1e8, true, {}, "du = ua - uw"},
         {"capillary.surface_tension", T::Real, "N/m", 0.073, 0, 1, true, {}, "gamma"},
-        {"capillary.contact_angle", T::Real, "deg", 0.0, 0, 60, false, {}, "theta"},
+        {"capillary.contact_angle", T::Real, "deg", 0.0, 0, capillary::contact_angle_max_deg, false, {}, "theta"},
         {"capillary.model", T::String, "-", std::string("exact"), 0, 0, false, {"exact", "toroidal", "willett", "rabinovich"}, "bridge force/volume model"},
         {"capillary.creation_gap", T::Real, "m", 0.0, 0, 1e-3, false, {}, "at wetting, bridges are created on pairs closer than this gap (0 = contacts only)"},
         {"capillary.wall_bridges", T::Boolean, "-", false, 0, 0, false, {}, "allow bridges between spheres and walls (the paper has none)"},
