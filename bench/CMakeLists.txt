@@ -3,7 +3,7 @@ find_package(benchmark REQUIRED)
 
 # ---- dem ----
 add_executable(bench_dem_step bench_dem_step.cpp)
-target_link_libraries(bench_dem_step PRIVATE pendular_drivers benchmark::benchmark)
+target_link_libraries(bench_dem_step PRIVATE pendular_io benchmark::benchmark)
 pendular_warnings(bench_dem_step)
 
 # ---- capillary (issue 3) ----
@@ -19,5 +19,5 @@ pendular_warnings(capillary_approximations)
 
 # Chang-Hicher model (issue 5): wall time of one triaxial and of a calibration.
 add_executable(bench_model bench_model.cpp)
-target_link_libraries(bench_model PRIVATE pendular_model benchmark::benchmark)
+target_link_libraries(bench_model PRIVATE pendular_io benchmark::benchmark)
 pendular_warnings(bench_model)

@@ -13,6 +13,7 @@
 #include "drivers/protocol.hpp"
 #include "drivers/sample_generator.hpp"
 #include "drivers/simulation.hpp"
+#include "io/dem_scenario.hpp"
 
 #include <algorithm>
 #include <benchmark/benchmark.h>
@@ -49,14 +50,15 @@ Simulation load_sample() {
     }
     sim.walls.fix_all();
     sort_spatially(sim.particles, 1e-4);
-    ContactParams params; // E = 150 MPa, Kt/Kn = 0.5, 30 deg
+    const DemConfig defaults = io::default_dem_config();
+    const ContactParams params = defaults.contact; // E = 150 MPa, Kt/Kn = 0.5, 30 deg
     sim.contact = make_contact_pass("linear-coulomb", params);
     sim.damping = 0.2;
     double r_mean = 0.0;
     for (double r : sim.particles.radius) r_mean += r;
     r_mean /= double(sim.particles.size());
     const char* skin = std::getenv("PENDULAR_BENCH_SKIN");
-    sim.neighbors.set_skin((skin ? std::atof(skin) : DemConfig{}.verlet_skin) * r_mean);
+    sim.neighbors.set_skin((skin ? std::atof(skin) : defaults.verlet_skin) * r_mean);
     if (const char* wet = std::getenv("PENDULAR_BENCH_WET"); wet && std::string(wet) == "1") {
         // The paper's capillary law (10 kPa suction) with a bridge at every contact.
         capillary::CapillaryPassSpec spec;

@@ -1,6 +1,7 @@
 // Model benchmarks: one triaxial to 15 % axial strain at the default increment (1e-4, 1500
 // increments, 2x37 planes), and a calibration of four parameters on two synthetic curves.
 // Headline: the wall time of the triaxial (BM_ModelTriaxial, target well under 1 s).
+#include "io/model_scenario.hpp"
 #include "model/calibration.hpp"
 #include "model/loading_path.hpp"
 
@@ -8,8 +9,17 @@
 
 using namespace pendular::model;
 
+namespace {
+/// The declared defaults with the grain radius these benchmarks were timed with (22.5 um).
+ModelConfig default_config() {
+    ModelConfig c = pendular::io::default_model_config();
+    c.grain_radius = 2.25e-5;
+    return c;
+}
+} // namespace
+
 static void BM_ModelTriaxial(benchmark::State& state) {
-    ModelConfig cfg;
+    ModelConfig cfg = default_config();
     cfg.wet = state.range(0) != 0;
     for (auto _ : state) {
         TestResult r = run_test(cfg);
@@ -20,7 +30,7 @@ static void BM_ModelTriaxial(benchmark::State& state) {
 BENCHMARK(BM_ModelTriaxial)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 static void BM_ModelCalibration(benchmark::State& state) {
-    ModelConfig truth;
+    ModelConfig truth = default_config();
     truth.wet = false;
     std::vector<CalibrationTarget> targets;
     for (double s3 : {1.5e4, 6e4}) {

@@ -35,21 +35,21 @@ pendular_test(test_simd_rows unit LIBS pendular_core SOURCES unit/test_simd_rows
 pendular_test(test_strain_rate_control unit LIBS pendular_drivers SOURCES unit/test_strain_rate_control.cpp)
 
 # ---- dem ----
-pendular_test(test_contact_law unit LIBS pendular_drivers SOURCES unit/test_contact_law.cpp)
-pendular_test(test_neighbors unit LIBS pendular_drivers SOURCES unit/test_neighbors.cpp)
+pendular_test(test_contact_law unit LIBS pendular_io SOURCES unit/test_contact_law.cpp)
+pendular_test(test_neighbors unit LIBS pendular_io SOURCES unit/test_neighbors.cpp)
 pendular_test(test_dem_scenario unit LIBS pendular_io SOURCES unit/test_dem_scenario.cpp)
 add_dependencies(test_dem_scenario pendular)
-pendular_test(test_threads consistency PROCESSORS 2 LIBS pendular_drivers
+pendular_test(test_threads consistency PROCESSORS 2 LIBS pendular_io
               SOURCES consistency/test_threads.cpp)
-pendular_test(test_dem_collision validation LIBS pendular_drivers
+pendular_test(test_dem_collision validation LIBS pendular_io
               SOURCES validation/test_dem_collision.cpp)
 pendular_test(test_fabric unit LIBS pendular_analysis SOURCES unit/test_fabric.cpp)
-pendular_test(test_capillary_dem validation LIBS pendular_analysis
+pendular_test(test_capillary_dem validation LIBS pendular_io
               SOURCES validation/test_capillary_dem.cpp)
-pendular_test(test_quasi_static validation LIBS pendular_drivers SOURCES validation/test_quasi_static.cpp)
-pendular_test(test_density_scaling validation LIBS pendular_analysis
+pendular_test(test_quasi_static validation LIBS pendular_io SOURCES validation/test_quasi_static.cpp)
+pendular_test(test_density_scaling validation LIBS pendular_io
               SOURCES validation/test_density_scaling.cpp)
-pendular_test(test_dem_preparation validation LIBS pendular_analysis
+pendular_test(test_dem_preparation validation LIBS pendular_io
               SOURCES validation/test_dem_preparation.cpp)
 
 # ---- capillary ----
@@ -71,9 +71,9 @@ pendular_test(test_model_quadrature unit LIBS pendular_model SOURCES unit/test_m
 pendular_test(test_model_plane_law unit LIBS pendular_model SOURCES unit/test_model_plane_law.cpp)
 pendular_test(test_model_scenario unit LIBS pendular_io SOURCES unit/test_model_scenario.cpp)
 pendular_test(test_model_calibration unit LIBS pendular_io SOURCES unit/test_model_calibration.cpp)
-pendular_test(test_model_homogenisation validation LIBS pendular_model
+pendular_test(test_model_homogenisation validation LIBS pendular_io
               SOURCES validation/test_model_homogenisation.cpp)
-pendular_test(test_model_convergence validation LIBS pendular_model
+pendular_test(test_model_convergence validation LIBS pendular_io
               SOURCES validation/test_model_convergence.cpp)
 pendular_test(test_model_cli validation LIBS pendular_io SOURCES validation/test_model_cli.cpp)
 add_dependencies(test_model_cli pendular)

@@ -12,24 +12,29 @@
 
 namespace pendular {
 
-/// A grain-size distribution.
+/// A grain-size distribution (scenario keys sample.d_min, d_max, grading, grading_basis; their
+/// defaults are declared once, in io/dem_fields.cpp: see io::default_dem_config()).
 struct Grading {
-    double d_min = 2.5e-5; ///< smallest diameter (m)
-    double d_max = 8e-5;   ///< largest diameter (m)
+    double d_min{}; ///< smallest diameter (m)
+    double d_max{}; ///< largest diameter (m)
     /// Empty: log-uniform by number on [d_min, d_max]. Otherwise rows of (diameter m,
     /// cumulative fraction), fractions rising from 0 to 1.
     std::vector<std::array<double, 2>> table;
-    bool by_mass = false; ///< the table's fractions are by mass (else by number)
+    bool by_mass{}; ///< the table's fractions are by mass (else by number)
+    bool operator==(const Grading&) const = default;
 };
 
-/// Parameters of the cloud.
+/// Parameters of the cloud (scenario keys sample.*, declared in io/dem_fields.cpp; the members
+/// that are keys are zero-initialised only so that none is indeterminate).
 struct CloudParams {
-    std::size_t spheres = 10000;
+    std::size_t spheres{};
     Grading grading;
-    double density = 2600.0; ///< kg/m^3
-    std::uint64_t seed = 1;
-    double cloud_solid_fraction = 0.25;  ///< solid fraction of the generated cloud (-)
-    double target_solid_fraction = 0.62; ///< expected after growth: sets the box size (-)
+    double density{}; ///< kg/m^3
+    std::uint64_t seed{};
+    double cloud_solid_fraction{};       ///< solid fraction of the generated cloud (-)
+    double target_solid_fraction = 0.62; ///< internal, not a key: expected after growth, sets
+                                         ///< the box size (-)
+    bool operator==(const CloudParams&) const = default;
 };
 
 /// Draws `n` diameters (m) from the grading (validates it; InputError names sample.grading).

@@ -49,6 +49,15 @@ DemConfig to_dem_config(const Parameters& p) {
     return c;
 }
 
+DemConfig default_dem_config() {
+    static const DemConfig defaults = to_dem_config(Parameters(dem_fields()));
+    return defaults;
+}
+
+OutputConfig default_output_config() {
+    return to_output_config(Parameters(dem_fields()));
+}
+
 OutputConfig to_output_config(const Parameters& p) {
     OutputConfig o;
     o.every = p.integer("output.every");

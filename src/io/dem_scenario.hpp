@@ -11,20 +11,28 @@ namespace pendular::io {
 /// Declarations of every `pendular run` parameter (interface.md's keys and more).
 const std::vector<FieldSpec>& dem_fields();
 
-/// Output settings that are not physics.
+/// Output settings that are not physics: the output.* keys, declared (defaults included) in
+/// dem_fields(); the members are zero-initialised only so that none is indeterminate.
 struct OutputConfig {
-    long every = 0;                     ///< steps between series rows; 0 = automatic
+    long every{};                       ///< steps between series rows; 0 = automatic
     std::vector<double> fabric_strains; ///< axial strains of the fabric snapshots (-)
     std::string packing_file;           ///< write the prepared sample here ("" = no)
-    long vtk_every = 0;                 ///< ParaView output period (steps; 0 = off)
-    long checkpoint_every = 0;          ///< checkpoint period (steps; 0 = automatic)
-    double checkpoint_seconds = 600.0;  ///< wall-time checkpoint period (s; 0 = off)
-    long checkpoint_keep = 2;           ///< checkpoints kept
+    long vtk_every{};                   ///< ParaView output period (steps; 0 = off)
+    long checkpoint_every{};            ///< checkpoint period (steps; 0 = automatic)
+    double checkpoint_seconds{};        ///< wall-time checkpoint period (s; 0 = off)
+    long checkpoint_keep{};             ///< checkpoints kept
+    bool operator==(const OutputConfig&) const = default;
 };
 
 /// Converts validated parameters to the run configuration (cross-field checks included).
 DemConfig to_dem_config(const Parameters& params);
 /// Output settings from validated parameters.
 OutputConfig to_output_config(const Parameters& params);
+
+/// The default run configuration: to_dem_config of the declared defaults (the only source of
+/// defaults; DemConfig and what it contains carry none of their own).
+DemConfig default_dem_config();
+/// The default output settings: to_output_config of the declared defaults.
+OutputConfig default_output_config();
 
 } // namespace pendular::io

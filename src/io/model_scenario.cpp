@@ -149,6 +149,15 @@ model::ModelConfig model_config_from(const Parameters& p) {
     return c;
 }
 
+model::ModelConfig default_model_config() {
+    static const model::ModelConfig defaults = [] {
+        Parameters p(model_fields());
+        apply_parameter_set(p);
+        return model_config_from(p);
+    }();
+    return defaults;
+}
+
 Parameters load_model_parameters(const std::string& scenario,
                                  const std::vector<std::string>& sets) {
     Parameters p(model_fields());

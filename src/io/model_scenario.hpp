@@ -28,6 +28,10 @@ void apply_parameter_set(Parameters& p);
 /// set).
 model::ModelConfig model_config_from(const Parameters& p);
 
+/// The default model configuration: model_config_from of the declared defaults (the only
+/// source of defaults; ModelConfig carries none of its own).
+model::ModelConfig default_model_config();
+
 /// Parameters with the model fields, loaded from `scenario` (if not empty) and the --set list,
 /// with the parameter set applied.
 Parameters load_model_parameters(const std::string& scenario, const std::vector<std::string>& sets);

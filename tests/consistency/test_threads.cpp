@@ -3,6 +3,7 @@
 #include "contact/wall_contact.hpp"
 #include "drivers/experiment.hpp"
 #include "drivers/stages.hpp"
+#include "io/dem_scenario.hpp"
 
 #include <cstring>
 #include <gtest/gtest.h>
@@ -12,10 +13,11 @@
 using namespace pendular;
 
 namespace {
-Simulation run_steps(int threads, int steps, double skin = DemConfig{}.verlet_skin,
+Simulation run_steps(int threads, int steps, double skin = io::default_dem_config().verlet_skin,
                      bool sum_in_contact_pass = true) {
     omp_set_num_threads(threads);
-    DemConfig c;
+    DemConfig c = io::default_dem_config();
+    c.capillary_mode = "dry"; // the configuration this test was written for
     c.verlet_skin = skin;
     c.cloud.spheres = 300;
     c.cloud.seed = 11;
@@ -73,8 +75,8 @@ TEST(Threads, VerletSkinDoesNotChangeResults) {
 // them: the same bits, on one thread and on two, loads included once refreshed.
 TEST(Threads, SumInContactPassEqualsGather) {
     for (int threads : {1, 2}) {
-        Simulation a = run_steps(threads, 3000, DemConfig{}.verlet_skin, true);
-        const Simulation b = run_steps(threads, 3000, DemConfig{}.verlet_skin, false);
+        Simulation a = run_steps(threads, 3000, io::default_dem_config().verlet_skin, true);
+        const Simulation b = run_steps(threads, 3000, io::default_dem_config().verlet_skin, false);
         // The summed step counts the displacements in its own region: the same rebuilds.
         EXPECT_GT(b.neighbors.rebuilds(), 3) << "the growth must exercise rebuilds";
         EXPECT_EQ(a.neighbors.rebuilds(), b.neighbors.rebuilds()) << threads << " threads";

@@ -2,11 +2,14 @@
 // Small hand-built DEM systems for tests.
 #include "contact/registry.hpp"
 #include "drivers/simulation.hpp"
+#include "io/dem_scenario.hpp"
 
 namespace pendular::test {
 
-/// An empty simulation with the linear Coulomb law, no damping, walls far away (fixed).
-inline Simulation empty_simulation(const ContactParams& params = {}, double box = 1.0) {
+/// An empty simulation with the linear Coulomb law, no damping, walls far away (fixed). The
+/// contact parameters default to the scenario's (E = 150 MPa, Kt/Kn = 0.5, 30 deg).
+inline Simulation empty_simulation(const ContactParams& params = io::default_dem_config().contact,
+                                   double box = 1.0) {
     Simulation sim;
     sim.contact = make_contact_pass("linear-coulomb", params);
     sim.damping = 0.0;

@@ -1,6 +1,7 @@
 // Linear Coulomb law: elastic values, the Coulomb cap, shear-spring objectivity, third law.
 #include "contact/linear_coulomb.hpp"
 #include "core/rng.hpp"
+#include "io/dem_scenario.hpp"
 #include "support/dem_fixtures.hpp"
 
 #include <Eigen/Geometry>
@@ -10,7 +11,7 @@
 using namespace pendular;
 
 TEST(LinearCoulomb, NormalStiffnessAndElasticShear) {
-    ContactParams p;
+    ContactParams p = io::default_dem_config().contact;
     LinearCoulomb law(p);
     const double r1 = 1e-5, r2 = 3e-5;
     EXPECT_DOUBLE_EQ(law.kn(r1, r2), 2.0 * 1.5e8 * r1 * r2 / (r1 + r2)); // eq. 10
@@ -25,7 +26,7 @@ TEST(LinearCoulomb, NormalStiffnessAndElasticShear) {
 
 // The shear force grows by Kt per unit slip until |Ft| = tan(phi) Fn, then stays there.
 TEST(LinearCoulomb, SlidingThreshold) {
-    ContactParams p;
+    ContactParams p = io::default_dem_config().contact;
     p.friction_angle = 30.0;
     LinearCoulomb law(p);
     const double r = 2e-5, overlap = 1e-8;
@@ -49,7 +50,7 @@ TEST(LinearCoulomb, SlidingThreshold) {
 // A loaded contact rotated rigidly as a whole (positions, velocities and spins of a rigid
 // rotation) must carry its shear force along: same magnitude, rotated direction.
 TEST(ContactPass, ShearSpringObjectivityUnderRigidRotation) {
-    ContactParams p;
+    ContactParams p = io::default_dem_config().contact;
     p.friction_angle = 89.0; // never slides here
     auto sim = test::empty_simulation(p);
     const double r = 2e-5, overlap = 2e-8;
@@ -102,7 +103,7 @@ void add_random_cluster(Simulation& sim, Rng& rng, int count) {
 // Pair forces are equal and opposite, and their moments balance: in a random dense cluster
 // the total force and the total moment about the origin vanish to round-off.
 TEST(ContactPass, NewtonThirdLaw) {
-    ContactParams p;
+    ContactParams p = io::default_dem_config().contact;
     auto sim = test::empty_simulation(p);
     Rng rng(7);
     add_random_cluster(sim, rng, 200);
@@ -129,7 +130,7 @@ TEST(ContactPass, NewtonThirdLaw) {
 // lanes, then the forces of all): in a cluster whose contacts slide and stick side by side in
 // the same blocks, every spring ends on or inside the cap, and the sliding ones on it.
 TEST(ContactPass, SlidingAndStickingLanesSideBySide) {
-    ContactParams p;
+    ContactParams p = io::default_dem_config().contact;
     p.friction_angle = 0.5;
     auto sim = test::empty_simulation(p);
     Rng rng(11);

@@ -5,6 +5,7 @@
 #include "io/dem_output.hpp"
 #include "model/calibration.hpp"
 #include "model/loading_path.hpp"
+#include "support/model_fixtures.hpp"
 
 #include <cmath>
 #include <filesystem>
@@ -43,7 +44,7 @@ CalibrationTarget synthetic(const ModelConfig& truth, double sigma3, bool wet = 
 } // namespace
 
 TEST(ModelCalibration, RecoversKnownParametersFromPerturbedStart) {
-    ModelConfig truth;
+    ModelConfig truth = test::model_test_config();
     const std::vector<CalibrationTarget> targets{synthetic(truth, 1.5e4), synthetic(truth, 6e4)};
     ModelConfig start = truth;
     start.phi_mu *= 1.12;
@@ -64,7 +65,7 @@ TEST(ModelCalibration, RecoversKnownParametersFromPerturbedStart) {
 
 TEST(ModelCalibration, RecoversCapillaryConstantsFromWetCurves) {
     // F_0 and c from wet curves (c matters once gaps open: branch lengths with dilatancy).
-    ModelConfig truth;
+    ModelConfig truth = test::model_test_config();
     truth.branch_update = BranchUpdate::ElasticPlastic;
     const std::vector<CalibrationTarget> targets{synthetic(truth, 1.5e4, true),
                                                  synthetic(truth, 3e4, true)};

@@ -6,6 +6,7 @@
 #include "core/error.hpp"
 #include "drivers/equilibrium.hpp"
 #include "drivers/experiment.hpp"
+#include "io/dem_scenario.hpp"
 #include "support/dem_fixtures.hpp"
 
 #include <gtest/gtest.h>
@@ -115,7 +116,7 @@ TEST(CapillaryDem, SaturationOfHandBuiltConfiguration) {
 // A wet sample in equilibrium: the boundary stress equals the sum of the Love-Weber contact
 // and capillary stresses within 1 % on each axis (paper fig. 4).
 TEST(CapillaryDem, WetSampleAdditivity) {
-    DemConfig c;
+    DemConfig c = io::default_dem_config();
     c.cloud.spheres = 300;
     c.capillary_mode = "suction";
     Simulation sim = build_simulation(c);
@@ -132,7 +133,7 @@ TEST(CapillaryDem, WetSampleAdditivity) {
 }
 
 TEST(CapillaryDem, SuctionOutsidePendularRangeIsRejected) {
-    DemConfig c;
+    DemConfig c = io::default_dem_config();
     c.capillary_mode = "suction";
     c.suction = 50.0;
     try {

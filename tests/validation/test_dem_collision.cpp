@@ -1,5 +1,6 @@
 // Two-sphere head-on collision and undamped energy conservation (spec section 2).
 #include "core/integrator.hpp"
+#include "io/dem_scenario.hpp"
 #include "support/dem_fixtures.hpp"
 
 #include <cmath>
@@ -21,7 +22,7 @@ double kinetic_energy(const ParticleStore& p) {
 // t_c = pi sqrt(m* / Kn), and without damping the restitution coefficient is exactly 1.
 // Leapfrog with dt = t_c / 2000 resolves t_c to O(dt): tolerance 0.2 %.
 TEST(Collision, HeadOnDurationAndRestitution) {
-    ContactParams params;
+    ContactParams params = io::default_dem_config().contact;
     auto sim = test::empty_simulation(params);
     const double r1 = 2e-5, r2 = 3e-5, v0 = 0.05;
     sim.particles.add(Vec3(0, 0, 0), r1);
@@ -53,7 +54,7 @@ TEST(Collision, HeadOnDurationAndRestitution) {
 // A box of frictionless spheres, no damping: kinetic + elastic energy is conserved. The
 // leapfrog energy error is bounded, O((omega dt)^2) ~ 1e-3 at a tenth of the critical step.
 TEST(Collision, UndampedEnergyConservation) {
-    ContactParams params;
+    ContactParams params = io::default_dem_config().contact;
     params.friction_angle = 0.0;
     const double box = 2e-4;
     auto sim = test::empty_simulation(params, box);

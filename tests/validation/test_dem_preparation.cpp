@@ -4,6 +4,7 @@
 #include "drivers/equilibrium.hpp"
 #include "drivers/experiment.hpp"
 #include "drivers/stages.hpp"
+#include "io/dem_scenario.hpp"
 
 #include <gtest/gtest.h>
 
@@ -15,7 +16,8 @@ struct Prepared {
     double unbalanced;
 };
 Prepared prepare(std::size_t spheres) {
-    DemConfig c;
+    DemConfig c = io::default_dem_config();
+    c.capillary_mode = "dry"; // the configuration this test was written for
     c.cloud.spheres = spheres;
     c.final_axial_strain = 0.01;
     Simulation sim = build_simulation(c);

@@ -5,6 +5,7 @@
 #include "drivers/equilibrium.hpp"
 #include "drivers/experiment.hpp"
 #include "drivers/packing_file.hpp"
+#include "io/dem_scenario.hpp"
 
 #include <cmath>
 #include <gtest/gtest.h>
@@ -19,7 +20,7 @@ struct Curve {
 };
 
 DemConfig config(bool scaling) {
-    DemConfig c;
+    DemConfig c = io::default_dem_config();
     c.cloud.spheres = 150;
     c.cloud.seed = 3;
     c.capillary_mode = "dry";

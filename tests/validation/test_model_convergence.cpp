@@ -1,6 +1,7 @@
 // The triaxial result converges when the increment is halved (spec section 3: under 1 % in
 // deviator at 15 % axial strain), dry and wet, and the default set has a dense-sand peak.
 #include "model/loading_path.hpp"
+#include "support/model_fixtures.hpp"
 
 #include <cmath>
 #include <gtest/gtest.h>
@@ -10,7 +11,7 @@ using namespace pendular::model;
 
 namespace {
 TestSummary run(bool wet, double inc) {
-    ModelConfig cfg;
+    ModelConfig cfg = test::model_test_config();
     cfg.wet = wet;
     cfg.strain_increment = inc;
     return run_test(cfg).summary;

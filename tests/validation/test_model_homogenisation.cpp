@@ -5,6 +5,7 @@
 #include "model/homogenisation.hpp"
 #include "model/loading_path.hpp"
 #include "model/quadrature.hpp"
+#include "support/model_fixtures.hpp"
 
 #include <Eigen/Dense>
 #include <cmath>
@@ -38,7 +39,7 @@ TEST(ModelHomogenisation, StaticHypothesisForcesReproduceTheStressExactly) {
 TEST(ModelHomogenisation, IsotropicElasticLimitWithLinearContacts) {
     // Linear contacts (n = 0), isotropic fabric l, isotropic stress p: f_n = 3 p / (rho l),
     // delta_n = df_n / kn, eps = (delta_n / l) I, so the bulk modulus is K = rho l^2 kn / 9.
-    ModelConfig cfg;
+    ModelConfig cfg = test::model_test_config();
     cfg.wet = false;
     cfg.stiffness_exponent = 0.0;
     cfg.initial_pressure = 1.5e4;
@@ -55,7 +56,7 @@ TEST(ModelHomogenisation, IsotropicElasticLimitWithLinearContacts) {
 
 TEST(ModelHomogenisation, CapillaryStressOfAnIsotropicStructure) {
     // sigma_cap = -(rho F l / 3) I for equal lengths l and forces F (eq. 39).
-    ModelConfig cfg;
+    ModelConfig cfg = test::model_test_config();
     cfg.wet = true;
     cfg.saturation_initial = 0.2;
     Assembly a(cfg);
@@ -72,7 +73,7 @@ TEST(ModelHomogenisation, CapillaryStressOfAnIsotropicStructure) {
 }
 
 TEST(ModelLoadingPath, WaterContentControlKeepsSrTimesEConstant) {
-    ModelConfig cfg;
+    ModelConfig cfg = test::model_test_config();
     cfg.final_axial_strain = 0.06;
     cfg.output_every = 5;
     const TestResult r = run_test(cfg);
@@ -90,7 +91,7 @@ TEST(ModelLoadingPath, WaterContentControlKeepsSrTimesEConstant) {
 }
 
 TEST(ModelLoadingPath, TriaxialKeepsLateralStressAndShearFree) {
-    ModelConfig cfg;
+    ModelConfig cfg = test::model_test_config();
     cfg.final_axial_strain = 0.05;
     Assembly a(cfg);
     std::vector<SeriesRow> rows;
@@ -107,7 +108,7 @@ TEST(ModelLoadingPath, TriaxialKeepsLateralStressAndShearFree) {
 }
 
 TEST(ModelLoadingPath, DrySampleHasNoCapillaryStress) {
-    ModelConfig cfg;
+    ModelConfig cfg = test::model_test_config();
     cfg.wet = false;
     cfg.final_axial_strain = 0.02;
     const TestResult r = run_test(cfg);
@@ -120,7 +121,7 @@ TEST(ModelLoadingPath, DrySampleHasNoCapillaryStress) {
 TEST(ModelHomogenisation, TangentComplianceMatchesFiniteDifferences) {
     // The 6x6 compliance assembled from the plane compliances predicts the strain of a small
     // stress increment, elastic (isotropic state) and elastoplastic (during the triaxial).
-    ModelConfig cfg;
+    ModelConfig cfg = test::model_test_config();
     cfg.final_axial_strain = 0.01;
     Assembly a(cfg);
     std::vector<SeriesRow> rows;

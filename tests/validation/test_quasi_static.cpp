@@ -12,6 +12,7 @@
 #include "drivers/equilibrium.hpp"
 #include "drivers/experiment.hpp"
 #include "drivers/stages.hpp"
+#include "io/dem_scenario.hpp"
 
 #include <algorithm>
 #include <gtest/gtest.h>
@@ -23,7 +24,7 @@ using namespace pendular;
 namespace {
 void expect_quasi_static(const std::string& mode) {
     omp_set_num_threads(1); // 250 spheres: a second thread only adds synchronisation
-    DemConfig c;
+    DemConfig c = io::default_dem_config();
     c.cloud.spheres = 250;
     c.cloud.seed = 11;
     c.capillary_mode = mode;
