@@ -2,6 +2,7 @@
 
 #include "core/error.hpp"
 #include "core/math.hpp"
+#include "model/quadrature.hpp"
 
 #include <cmath>
 #include <limits>
@@ -143,9 +144,10 @@ model::ModelConfig model_config_from(const Parameters& p) {
     c.isotropic_increment = p.real("model.isotropic_increment");
     c.max_halvings = static_cast<int>(p.integer("model.max_halvings"));
     c.output_every = static_cast<int>(p.integer("model.output_every"));
+    // Cross-field and set checks; every single value was checked against its declaration.
     if (p.real("sample.d_max") < p.real("sample.d_min"))
         throw InputError("sample.d_max", "must be >= sample.d_min");
-    c.validate();
+    (void)model::bazant_oh(c.quadrature_points); // 21, 33 or 37: the rules' own check
     return c;
 }
 

@@ -62,7 +62,10 @@ struct ModelConfig {
     int max_halvings{};           ///< sub-step halvings allowed when an increment fails
     int output_every{};           ///< increments between series rows
 
-    /// Checks every field; throws InputError naming the (scenario) field and the range.
+    /// Preconditions of the model's own domain (positive stiffnesses, lengths and increments,
+    /// n in [0, 1), Sr in [0, 1], ...), for direct callers such as the calibration; throws
+    /// InputError naming the field. The ranges users see are the scenario's, checked where the
+    /// values enter (io/model_scenario.cpp); they lie inside this domain.
     void validate() const;
 
     bool operator==(const ModelConfig&) const = default;
