@@ -27,6 +27,9 @@ public:
     virtual bool check(Simulation& sim, const StageCheck& c) = 0;
     /// Target of the stage for the progress line, e.g. "p -> 15 kPa".
     virtual std::string target() const = 0;
+    /// Every constant parameter of the stage, full precision, one line (diagnostics; tests
+    /// compare them to see that each configuration value reaches the stage that reads it).
+    virtual std::string settings() const { return ""; }
     /// Fraction done in [0, 1] for the ETA (-1 when unknown).
     virtual double progress(const Simulation&) const { return -1.0; }
     /// One-line state for diagnostics (e.g. why a stage did not converge).

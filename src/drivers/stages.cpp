@@ -77,6 +77,12 @@ std::string RadiusGrowth::target() const {
     return "p -> " + kpa(target_);
 }
 
+std::string RadiusGrowth::settings() const {
+    return fmt::format("stress {} Pa, friction {} deg, unbalanced tolerance {}, stress tolerance "
+                       "{}",
+                       target_, friction_, tol_, stress_tol_);
+}
+
 double RadiusGrowth::progress(const Simulation& sim) const {
     return std::clamp(mean_wall_stress(sim.walls) / target_, 0.0, 1.0);
 }
@@ -98,6 +104,12 @@ bool StressHold::check(Simulation& sim, const StageCheck& c) {
 
 std::string StressHold::target() const {
     return "p -> " + kpa(target_);
+}
+
+std::string StressHold::settings() const {
+    return fmt::format("stress {} Pa, friction {} deg, unbalanced tolerance {}, stress tolerance "
+                       "{}",
+                       target_, friction_, tol_, stress_tol_);
 }
 
 std::string StressHold::state(const Simulation& sim) const {
@@ -152,6 +164,12 @@ double TriaxialCompression::volumetric_strain(const Simulation& sim) const {
 
 std::string TriaxialCompression::target() const {
     return fmt::format("eps_axial -> {:.3g} %", 100.0 * final_);
+}
+
+std::string TriaxialCompression::settings() const {
+    return fmt::format("confining {} Pa, rate {} 1/s (0 = adaptive), final axial strain {}, "
+                       "unbalanced tolerance {}",
+                       confining_, fixed_rate_, final_, tol_);
 }
 
 double TriaxialCompression::progress(const Simulation& sim) const {

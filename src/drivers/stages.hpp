@@ -18,6 +18,7 @@ public:
     void advance(Simulation& sim) override;
     bool check(Simulation& sim, const StageCheck& c) override;
     std::string target() const override;
+    std::string settings() const override;
     double progress(const Simulation& sim) const override;
     std::string state(const Simulation& sim) const override;
     void save(ArchiveWriter& a) const override { a.put(rate_); }
@@ -41,6 +42,7 @@ public:
     void begin(Simulation& sim) override;
     bool check(Simulation& sim, const StageCheck& c) override;
     std::string target() const override;
+    std::string settings() const override;
     std::string state(const Simulation& sim) const override;
 
 private:
@@ -60,6 +62,7 @@ public:
     void advance(Simulation& sim) override;
     bool check(Simulation& sim, const StageCheck& c) override;
     std::string target() const override;
+    std::string settings() const override;
     double progress(const Simulation& sim) const override;
     std::string state(const Simulation& sim) const override;
     /// Axial strain (H0 - H) / H0 (-), compression positive.

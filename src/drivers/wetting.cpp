@@ -53,6 +53,15 @@ std::string Wetting::target() const {
                        stress_ * 1e-3);
 }
 
+std::string Wetting::settings() const {
+    const auto& l = spec_.law;
+    return fmt::format("mode {}, model {}, suction {} Pa, surface tension {} N/m, contact angle {} "
+                       "deg, radii [{}, {}] m, creation gap {} m, stress {} Pa, unbalanced "
+                       "tolerance {}, stress tolerance {}",
+                       spec_.mode, l.model, l.suction, l.gamma, l.theta_deg, l.r_min, l.r_max,
+                       creation_gap_, stress_, tol_, stress_tol_);
+}
+
 std::string Wetting::state(const Simulation& sim) const {
     return fmt::format("wall stresses {:.4g} {:.4g} {:.4g} kPa, {} bridges",
                        sim.walls.axis_stress(0) * 1e-3, sim.walls.axis_stress(1) * 1e-3,

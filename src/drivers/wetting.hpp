@@ -20,6 +20,7 @@ public:
     void advance(Simulation& sim) override;
     bool check(Simulation& sim, const StageCheck& c) override;
     std::string target() const override;
+    std::string settings() const override;
     std::string state(const Simulation& sim) const override;
     /// Radius range of the law, first-step flag, and whether the pass exists.
     void save(ArchiveWriter& a) const override;
