@@ -35,7 +35,7 @@ const std::vector<FieldSpec>& dem_fields() {
         {"capillary.contact_angle", T::Real, "deg", 0.0, 0, capillary::contact_angle_max_deg, false, {}, "theta"},
         {"capillary.model", T::String, "-", std::string("exact"), 0, 0, false, {"exact", "toroidal", "willett", "rabinovich"}, "bridge force/volume model"},
         {"capillary.creation_gap", T::Real, "m", 0.0, 0, 1e-3, false, {}, "at wetting, bridges are created on pairs closer than this gap (0 = contacts only)"},
-        {"capillary.wall_bridges", T::Boolean, "-", false, 0, 0, false, {}, "allow bridges between spheres and walls (the paper has none)"},
+        {"capillary.wall_bridges", T::Boolean, "-", false, 0, 0, false, {}, "bridges between spheres and walls: not available yet, only false is accepted (the paper has none)"},
         {"protocol.compaction_stress", T::Real, "Pa", 1.5e4, 0, 1e9, true, {}, "stress reached by radius growth"},
         {"protocol.confining_pressure", T::Real, "Pa", 1.5e4, 0, 1e9, true, {}, "lateral stress during shearing"},
         {"protocol.axial_strain_rate", T::Real, "1/s", 0.0, 0, 1e6, false, {}, "axial strain rate; 0 = adaptive, keeping the unbalanced force below the tolerance"},

@@ -33,6 +33,10 @@ DemConfig to_dem_config(const Parameters& p) {
     c.contact_angle = p.real("capillary.contact_angle");
     c.capillary_model = p.string("capillary.model");
     c.creation_gap = p.real("capillary.creation_gap");
+    if (p.boolean("capillary.wall_bridges"))
+        throw InputError("capillary.wall_bridges",
+                         "true is not available yet: sphere-wall bridges are not implemented; "
+                         "allowed: false (the default)");
     c.compaction_stress = p.real("protocol.compaction_stress");
     c.confining_pressure = p.real("protocol.confining_pressure");
     c.axial_strain_rate = p.real("protocol.axial_strain_rate");
