@@ -1,0 +1,216 @@
+// Every accepted key does something. Each declared key of `pendular run` (dem_fields()) and of
+// `pendular model` (model_fields()) is set to a valid value other than its default, derived
+// from its declaration; the configuration the engine uses must then differ from the default
+// one, and for `pendular run` so must what the engine builds from it (the simulation, the
+// stages' settings, the run control). A key declared for a capability that does not exist yet
+// must be rejected with an error naming it. A new key that is declared but not wired fails here.
+#include "core/error.hpp"
+#include "drivers/experiment.hpp"
+#include "io/dem_scenario.hpp"
+#include "io/model_scenario.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <fmt/format.h>
+#include <fstream>
+#include <gtest/gtest.h>
+#include <map>
+#include <set>
+
+using namespace pendular;
+using namespace pendular::io;
+
+namespace {
+
+/// A valid value other than the declared default, derived from the declaration alone: the
+/// other boolean, another choice, the integer next to the default, a real 1 % away from the
+/// default (1 % of the range from a zero default), the list without its last value. Free
+/// strings and tables have no range to derive a valid value from: see the special cases.
+FieldValue other_value(const FieldSpec& f) {
+    switch (f.type) {
+    case FieldType::Boolean:
+        return !std::get<bool>(f.default_value);
+    case FieldType::String: {
+        const auto& d = std::get<std::string>(f.default_value);
+        for (const auto& c : f.choices)
+            if (c != d) return c;
+        return d + "other";
+    }
+    case FieldType::Integer: {
+        const auto d = std::get<std::int64_t>(f.default_value);
+        return double(d + 1) <= f.max ? d + 1 : d - 1;
+    }
+    case FieldType::Real: {
+        const double d = std::get<double>(f.default_value);
+        const double span = std::isfinite(f.max) ? f.max - f.min : 1.0;
+        const double up = d != 0 ? d * 1.01 : f.min + 0.01 * span;
+        return up <= f.max ? up : d * 0.99;
+    }
+    case FieldType::RealList: {
+        auto v = std::get<std::vector<double>>(f.default_value);
+        if (v.size() > 1)
+            v.pop_back();
+        else
+            v = {0.5 * (f.min + (std::isfinite(f.max) ? f.max : f.min + 2.0))};
+        return v;
+    }
+    case FieldType::Table2:
+        break;
+    }
+    ADD_FAILURE() << f.key << ": no generic value for this type; add a special case";
+    return f.default_value;
+}
+
+std::string sum_of(const std::vector<double>& v) {
+    double s = 0.0;
+    for (double x : v) s += x;
+    return fmt::format("{}", s);
+}
+
+/// What the engine builds from a run configuration, full precision: the sample, the laws and
+/// numerics of the simulation, every stage's settings, and the run control.
+std::string engine_view(const DemConfig& c) {
+    const Simulation sim = build_simulation(c);
+    const Protocol protocol = build_protocol(c);
+    const RunControl rc = make_run_control(c);
+    const ParticleStore& p = sim.particles;
+    std::vector<double> x, y, z;
+    for (const auto& xi : p.x) {
+        x.push_back(xi[0]);
+        y.push_back(xi[1]);
+        z.push_back(xi[2]);
+    }
+    std::string s = fmt::format(
+        "spheres {} density {}; x {} y {} z {}; radius {}; mass {}; inv_mass {}; inv_inertia {}; "
+        "mass_scale {}; walls {} {} {} {} {} {}\n",
+        p.size(), p.density, sum_of(x), sum_of(y), sum_of(z), sum_of(p.radius), sum_of(p.mass),
+        sum_of(p.inv_mass), sum_of(p.inv_inertia), sum_of(sim.mass_scale), sim.walls.position[0],
+        sim.walls.position[1], sim.walls.position[2], sim.walls.position[3], sim.walls.position[4],
+        sim.walls.position[5]);
+    const ContactParams& cp = sim.contact->params();
+    s +=
+        fmt::format("contact E {} alpha {} phi {} phi_wall {}; damping {}; skin {}; servo {} {}\n",
+                    cp.young_modulus, cp.stiffness_ratio, cp.friction_angle, cp.wall_friction_angle,
+                    sim.damping, sim.neighbors.skin(), sim.servo.gain, sim.servo.max_displacement);
+    for (const auto& stage : protocol.stages())
+        s += fmt::format("stage {}: {}; {}\n", stage->name(), stage->target(), stage->settings());
+    s += fmt::format("control: check_every {} max_stage_steps {} dt_safety {} fixed_dt {}\n",
+                     rc.check_every, rc.max_stage_steps, rc.dt_safety, rc.fixed_dt);
+    return s;
+}
+
+/// A small packing file (two spheres in a box) for sample.packing_file, which must exist.
+std::string packing_file() {
+    const auto path = std::filesystem::path(::testing::TempDir()) / "pendular_every_key.txt";
+    std::ofstream out(path);
+    out << "# box -1e-4 -1e-4 -1e-4 1e-4 1e-4 1e-4\n";
+    out << "-3e-5 0 0 2e-5\n3e-5 0 0 2.5e-5\n";
+    return path.string();
+}
+
+/// A grading table inside the default bounds: sample.grading accepts a table or the name
+/// "log-uniform" (its default); a valid table cannot be derived from the declaration.
+const Table2 grading_table{{3e-5, 0.0}, {5e-5, 0.4}, {8e-5, 1.0}};
+
+} // namespace
+
+TEST(EveryKey, RunKeysChangeTheEngineConfiguration) {
+    const std::vector<FieldSpec>& fields = dem_fields();
+    const DemConfig base = default_dem_config();
+    const OutputConfig base_output = default_output_config();
+    EXPECT_EQ(base, to_dem_config(Parameters(fields)));
+    const std::string base_view = engine_view(base);
+
+    // Keys handled explicitly (each with its reason); every other key takes other_value().
+    const std::set<std::string> special{"sample.packing_file", "sample.grading",
+                                        "sample.grading_basis", "contact.law",
+                                        "capillary.wall_bridges"};
+    std::set<std::string> declared;
+    for (const auto& f : fields) declared.insert(f.key);
+    for (const auto& k : special) EXPECT_TRUE(declared.count(k)) << k << " is no longer declared";
+
+    for (const FieldSpec& f : fields) {
+        SCOPED_TRACE(f.key);
+        Parameters p(fields);
+        // The reference the key's effect is measured against: the defaults, except where the
+        // key acts only in combination with another one.
+        DemConfig reference = base;
+        std::string reference_view = base_view;
+        if (f.key == "capillary.wall_bridges") {
+            // Declared for sphere-wall bridges, which are not implemented: true is refused
+            // naming the key (false, the default, is accepted: the defaults convert above).
+            p.set(f.key, true);
+            try {
+                (void)to_dem_config(p);
+                ADD_FAILURE() << "capillary.wall_bridges = true accepted";
+            } catch (const InputError& e) {
+                EXPECT_EQ(e.field(), "capillary.wall_bridges");
+                EXPECT_NE(std::string(e.what()).find("not available yet"), std::string::npos)
+                    << e.what();
+            }
+            continue;
+        }
+        if (f.key == "contact.law") {
+            // One law is declared, so no other valid value exists yet (when a second one is
+            // declared, drop this case: other_value() picks it). The engine reads the key: a
+            // law it does not know is refused when the simulation is built.
+            EXPECT_EQ(f.choices, std::vector<std::string>{std::get<std::string>(f.default_value)});
+            EXPECT_EQ(base.contact_law, std::get<std::string>(f.default_value));
+            DemConfig c = base;
+            c.contact_law = "no-such-law";
+            try {
+                (void)build_simulation(c);
+                ADD_FAILURE() << "an unknown contact law was accepted";
+            } catch (const InputError& e) {
+                EXPECT_EQ(e.field(), "contact.law");
+            }
+            continue;
+        }
+        if (f.key == "sample.packing_file") {
+            p.set(f.key, packing_file()); // the file must exist
+        } else if (f.key == "sample.grading") {
+            p.set(f.key, grading_table);
+        } else if (f.key == "sample.grading_basis") {
+            // The basis of a grading table's fractions: it acts only with a table (the
+            // log-uniform default is by number by definition), so both runs use one.
+            Parameters with_table(fields);
+            with_table.set("sample.grading", grading_table);
+            reference = to_dem_config(with_table);
+            reference_view = engine_view(reference);
+            p.set("sample.grading", grading_table);
+            p.set(f.key, other_value(f));
+        } else {
+            EXPECT_FALSE(special.count(f.key));
+            p.set(f.key, other_value(f));
+        }
+        const DemConfig c = to_dem_config(p);
+        const OutputConfig o = to_output_config(p);
+        const bool in_run = c != reference, in_output = o != base_output;
+        EXPECT_TRUE(in_run || in_output) << "the key reaches neither DemConfig nor OutputConfig";
+        // The runner reads OutputConfig itself (series, fabric, packing, VTK and checkpoint
+        // periods); the run configuration must also reach what the engine builds.
+        if (in_run) {
+            EXPECT_NE(engine_view(c), reference_view) << "converted but never read";
+        }
+    }
+}
+
+TEST(EveryKey, ModelKeysChangeTheModelConfiguration) {
+    const std::vector<FieldSpec> fields = model_fields();
+    const model::ModelConfig base = default_model_config();
+    {
+        Parameters p(fields);
+        apply_parameter_set(p);
+        EXPECT_EQ(base, model_config_from(p));
+    }
+    for (const FieldSpec& f : fields) {
+        SCOPED_TRACE(f.key);
+        Parameters p(fields);
+        if (f.key == "model.quadrature_points")
+            p.set(f.key, std::int64_t{33}); // rules exist for 21, 33 and 37 points only
+        else
+            p.set(f.key, other_value(f));
+        apply_parameter_set(p); // as `pendular model` does (model.parameter_set acts here)
+        EXPECT_NE(model_config_from(p), base) << "the key does not reach ModelConfig";
+    }
+}
