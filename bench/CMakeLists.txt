@@ -19,5 +19,5 @@ pendular_warnings(capillary_approximations)
 
 # Chang-Hicher model: wall time of one triaxial and of a calibration.
 add_executable(bench_model bench_model.cpp)
-target_link_libraries(bench_model PRIVATE pendular_model benchmark::benchmark)
+target_link_libraries(bench_model PRIVATE pendular_io benchmark::benchmark)
 pendular_warnings(bench_model)

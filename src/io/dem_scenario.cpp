@@ -33,6 +33,10 @@ DemConfig to_dem_config(const Parameters& p) {
     c.contact_angle = p.real("capillary.contact_angle");
     c.capillary_model = p.string("capillary.model");
     c.creation_gap = p.real("capillary.creation_gap");
+    if (p.boolean("capillary.wall_bridges"))
+        throw InputError("capillary.wall_bridges",
+                         "true is not available yet: sphere-wall bridges are not implemented; "
+                         "allowed: false (the default)");
     c.compaction_stress = p.real("protocol.compaction_stress");
     c.confining_pressure = p.real("protocol.confining_pressure");
     c.axial_strain_rate = p.real("protocol.axial_strain_rate");
@@ -47,6 +51,15 @@ DemConfig to_dem_config(const Parameters& p) {
     c.servo_gain = p.real("numerics.servo_gain");
     c.check_every = static_cast<int>(p.integer("numerics.check_every"));
     return c;
+}
+
+DemConfig default_dem_config() {
+    static const DemConfig defaults = to_dem_config(Parameters(dem_fields()));
+    return defaults;
+}
+
+OutputConfig default_output_config() {
+    return to_output_config(Parameters(dem_fields()));
 }
 
 OutputConfig to_output_config(const Parameters& p) {

@@ -3,6 +3,7 @@
 #include "analysis/record.hpp"
 #include "drivers/equilibrium.hpp"
 #include "drivers/stages.hpp"
+#include "io/dem_scenario.hpp"
 #include "run/experiment.hpp"
 
 #include <gtest/gtest.h>
@@ -15,7 +16,8 @@ struct Prepared {
     double unbalanced;
 };
 Prepared prepare(std::size_t spheres) {
-    DemConfig c;
+    DemConfig c = io::default_dem_config();
+    c.capillary_mode = "dry"; // the configuration this test was written for
     c.cloud.spheres = spheres;
     c.final_axial_strain = 0.01;
     Simulation sim = build_simulation(c);

@@ -3,6 +3,8 @@
 // strain within the scatter of a 150-sphere sample (both runs start from one prepared sample).
 #include "analysis/record.hpp"
 #include "drivers/equilibrium.hpp"
+#include "drivers/packing_file.hpp"
+#include "io/dem_scenario.hpp"
 #include "io/packing_file.hpp"
 #include "run/experiment.hpp"
 
@@ -19,7 +21,7 @@ struct Curve {
 };
 
 DemConfig config(bool scaling) {
-    DemConfig c;
+    DemConfig c = io::default_dem_config();
     c.cloud.spheres = 150;
     c.cloud.seed = 3;
     c.capillary_mode = "dry";

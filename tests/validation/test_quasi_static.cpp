@@ -11,6 +11,7 @@
 // only above the tolerance) fails on this dry sample: median 0.42, 90th percentile 0.74.
 #include "drivers/equilibrium.hpp"
 #include "drivers/stages.hpp"
+#include "io/dem_scenario.hpp"
 #include "run/experiment.hpp"
 
 #include <algorithm>
@@ -23,7 +24,7 @@ using namespace pendular;
 namespace {
 void expect_quasi_static(const std::string& mode) {
     omp_set_num_threads(1); // 250 spheres: a second thread only adds synchronisation
-    DemConfig c;
+    DemConfig c = io::default_dem_config();
     c.cloud.spheres = 250;
     c.cloud.seed = 11;
     c.capillary_mode = mode;
