@@ -12,6 +12,7 @@
 #include <string>
 
 using namespace pendular;
+using namespace pendular::core;
 using namespace pendular::capillary;
 
 int main(int argc, char** argv) {

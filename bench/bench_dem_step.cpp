@@ -21,6 +21,10 @@
 #include <sstream>
 
 using namespace pendular;
+using namespace pendular::contact;
+using namespace pendular::drivers;
+using namespace pendular::io;
+using namespace pendular::run;
 
 namespace {
 
@@ -28,7 +32,7 @@ Simulation load_sample() {
     const char* path = std::getenv("PENDULAR_BENCH_PACKING");
     if (!path) throw std::runtime_error("set PENDULAR_BENCH_PACKING to a packing file");
     Simulation base;
-    read_packing(path, 2600.0, base.particles, base.walls);
+    io::read_packing(path, 2600.0, base.particles, base.walls);
     int tile[3] = {1, 1, 1};
     if (const char* t = std::getenv("PENDULAR_BENCH_TILE")) {
         std::stringstream ss(t);
@@ -68,8 +72,7 @@ Simulation load_sample() {
             *std::max_element(sim.particles.radius.begin(), sim.particles.radius.end());
         sim.extra_passes.push_back(capillary::make_capillary_pass(spec));
     }
-    RunControl rc;
-    choose_time_step(sim, rc);
+    choose_time_step(sim, make_run_control(io::default_dem_config()));
     sim.refresh_neighbors();
     return sim;
 }

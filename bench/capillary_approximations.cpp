@@ -17,6 +17,7 @@
 #include <vector>
 
 using namespace pendular;
+using namespace pendular::core;
 using namespace pendular::capillary;
 
 namespace {

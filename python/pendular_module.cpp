@@ -24,6 +24,10 @@
 
 namespace py = pybind11;
 using namespace pendular;
+using namespace pendular::core;
+using namespace pendular::analysis;
+using namespace pendular::io;
+using namespace pendular::run;
 
 namespace {
 
@@ -108,9 +112,9 @@ py::object json_to_py(const nlohmann::json& j) {
     return py::module_::import("json").attr("loads")(j.dump());
 }
 
-/// Python handle of a run: the io::DemRunner plus the views' base object.
+/// Python handle of a run: the run::DemRunner plus the views' base object.
 struct PyRun {
-    std::unique_ptr<io::DemRunner> run;
+    std::unique_ptr<run::DemRunner> run;
     /// The simulation, its pairs' loads stored (a dry step leaves them to be stored on demand).
     Simulation& sim() {
         run->simulation().refresh_loads();
@@ -195,11 +199,11 @@ Array properties are zero-copy views into the engine (valid until the next run c
 may reallocate them); `branches` and `contact_forces` are computed copies.)doc")
         .def(py::init([](const std::string& outdir, const std::string& scenario, int threads,
                          py::kwargs kw) {
-                 io::DemRunnerOptions o;
+                 run::DemRunnerOptions o;
                  o.threads = threads;
                  o.stop = &g_stop;
                  auto r = std::make_unique<PyRun>();
-                 r->run = std::make_unique<io::DemRunner>(
+                 r->run = std::make_unique<run::DemRunner>(
                      make_params(io::dem_fields(), scenario, kw), outdir, o);
                  return r;
              }),
@@ -207,11 +211,11 @@ may reallocate them); `branches` and `contact_forces` are computed copies.)doc")
         .def_static(
             "resume",
             [](const std::string& outdir, int threads) {
-                io::DemRunnerOptions o;
+                run::DemRunnerOptions o;
                 o.threads = threads;
                 o.stop = &g_stop;
                 auto r = std::make_unique<PyRun>();
-                r->run = io::DemRunner::resume(outdir, o);
+                r->run = run::DemRunner::resume(outdir, o);
                 return r;
             },
             py::arg("outdir"), py::arg("threads") = 0,

@@ -18,6 +18,7 @@
 #include <nlohmann/json.hpp>
 
 namespace pendular::cli {
+using namespace pendular::core;
 namespace {
 
 struct BridgeArgs {

@@ -6,6 +6,7 @@
 #include <filesystem>
 
 namespace pendular::cli {
+using namespace pendular::core;
 
 Runner register_figures(CLI::App& app) {
     auto outdir = std::make_shared<std::string>();

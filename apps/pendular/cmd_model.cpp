@@ -11,6 +11,7 @@
 #include <iostream>
 
 namespace pendular::cli {
+using namespace pendular::io;
 
 Runner register_model(CLI::App& app) {
     struct Opts {

@@ -15,6 +15,8 @@
 #include <iostream>
 
 namespace pendular::cli {
+using namespace pendular::core;
+using namespace pendular::io;
 
 Runner register_model_calibrate(CLI::App& app) {
     struct Opts {

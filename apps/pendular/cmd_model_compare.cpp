@@ -15,6 +15,7 @@
 #include <iostream>
 
 namespace pendular::cli {
+using namespace pendular::io;
 
 Runner register_model_compare(CLI::App& app) {
     struct Opts {

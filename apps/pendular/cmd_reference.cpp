@@ -8,6 +8,7 @@
 #include <iostream>
 
 namespace pendular::cli {
+using namespace pendular::io;
 
 Runner register_reference(CLI::App& app) {
     auto which = std::make_shared<std::string>("run");

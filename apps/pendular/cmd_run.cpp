@@ -1,6 +1,6 @@
 /// `pendular run`: the DEM experiment (preparation, optional wetting, isotropic and triaxial
 /// compression), recorded into OUTDIR; `--resume` continues a stopped or killed run from its
-/// newest checkpoint. The orchestration itself is io::DemRunner (shared with Python).
+/// newest checkpoint. The orchestration itself is run::DemRunner (shared with Python).
 #include "commands.hpp"
 #include "core/error.hpp"
 #include "python_figure.hpp"
@@ -14,6 +14,8 @@
 #include <iostream>
 
 namespace pendular::cli {
+using namespace pendular::core;
+using namespace pendular::run;
 
 namespace {
 
@@ -37,7 +39,7 @@ extern "C" void on_sigint(int) {
 
 int run_experiment(const RunOptions& o) {
     std::ofstream log;
-    io::DemRunnerOptions ro;
+    run::DemRunnerOptions ro;
     ro.threads = o.threads;
     ro.progress = o.quiet ? nullptr : &std::cerr;
     if (!o.log.empty()) {
@@ -47,14 +49,14 @@ int run_experiment(const RunOptions& o) {
     }
     ro.stop = &g_stop;
 
-    std::unique_ptr<io::DemRunner> run;
+    std::unique_ptr<run::DemRunner> run;
     if (o.resume_given) {
         if (!o.scenario.empty() || !o.sets.empty())
             throw InputError("--resume", "a resumed run takes its scenario from the checkpoint: "
                                          "give no SCENARIO and no --set");
         const std::string dir = o.resume.empty() ? o.outdir : o.resume;
         if (dir.empty()) throw InputError("--resume", "give the OUTDIR to resume");
-        run = io::DemRunner::resume(dir, ro);
+        run = run::DemRunner::resume(dir, ro);
     } else {
         io::Parameters params(io::dem_fields());
         if (!o.scenario.empty()) params.load_file(o.scenario);
@@ -63,7 +65,7 @@ int run_experiment(const RunOptions& o) {
         if (outdir.empty())
             outdir = std::filesystem::path("out") /
                      (o.scenario.empty() ? "default" : std::filesystem::path(o.scenario).stem());
-        run = std::make_unique<io::DemRunner>(params, outdir, ro);
+        run = std::make_unique<run::DemRunner>(params, outdir, ro);
     }
 
     g_stop.store(false);

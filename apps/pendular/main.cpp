@@ -35,10 +35,10 @@ int main(int argc, char** argv) {
     try {
         for (auto& [sub, runner] : commands)
             if (sub->parsed()) return runner();
-    } catch (const pendular::InputError& e) {
+    } catch (const pendular::core::InputError& e) {
         std::cerr << "pendular: error: " << e.what() << "\n";
         return 2;
-    } catch (const pendular::NumericalError& e) {
+    } catch (const pendular::core::NumericalError& e) {
         std::cerr << "pendular: numerical failure: " << e.what() << "\n";
         return 3;
     } catch (const std::exception& e) {

@@ -5,6 +5,7 @@
 #include <filesystem>
 
 namespace pendular::cli {
+using namespace pendular::io;
 
 void ModelOptions::add_to(CLI::App* sub) {
     sub->add_option("--scenario", scenario, "model scenario (TOML) giving the parameters");

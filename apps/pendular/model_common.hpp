@@ -7,6 +7,7 @@
 #include <vector>
 
 namespace pendular::cli {
+using namespace pendular::io;
 
 /// Common options: --scenario FILE and --set key=value (repeatable).
 struct ModelOptions {

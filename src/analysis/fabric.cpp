@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace pendular {
+namespace pendular::analysis {
 
 OrientationHistogram orientation_histogram(const std::vector<Vec3>& n,
                                            const std::vector<double>& fl, int bins, int axis) {
@@ -59,4 +59,4 @@ FabricSnapshot fabric_snapshot(const Simulation& sim, int bins) {
     return {orientation_histogram(nc, flc, bins), orientation_histogram(nm, flm, bins)};
 }
 
-} // namespace pendular
+} // namespace pendular::analysis

@@ -6,7 +6,8 @@
 
 #include <vector>
 
-namespace pendular {
+namespace pendular::analysis {
+using namespace pendular::drivers;
 
 /// A histogram over theta with equal-angle bins.
 struct OrientationHistogram {
@@ -35,4 +36,4 @@ struct FabricSnapshot {
 };
 FabricSnapshot fabric_snapshot(const Simulation& sim, int bins = 18);
 
-} // namespace pendular
+} // namespace pendular::analysis

@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace pendular {
+namespace pendular::analysis {
 
 double fused_meniscus_fraction(const Simulation& sim, double contact_angle_deg) {
     const auto& t = sim.pairs;
@@ -49,4 +49,4 @@ double fused_meniscus_fraction(const Simulation& sim, double contact_angle_deg) 
     return double(n_fused) / double(n_bridges);
 }
 
-} // namespace pendular
+} // namespace pendular::analysis

@@ -5,7 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
-namespace pendular {
+namespace pendular::analysis {
+using namespace pendular::core;
 
 Record make_record(const Simulation& sim, const std::string& stage, double eps_axial,
                    double eps_vol, double unbalanced) {
@@ -36,4 +37,4 @@ Record make_record(const Simulation& sim, const std::string& stage, double eps_a
     return r;
 }
 
-} // namespace pendular
+} // namespace pendular::analysis

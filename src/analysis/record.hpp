@@ -5,7 +5,7 @@
 
 #include <string>
 
-namespace pendular {
+namespace pendular::analysis {
 
 /// One time-series row. Stresses in Pa, compression positive; Y is the axial direction.
 struct Record {
@@ -32,4 +32,4 @@ struct Record {
 Record make_record(const Simulation& sim, const std::string& stage, double eps_axial,
                    double eps_vol, double unbalanced);
 
-} // namespace pendular
+} // namespace pendular::analysis

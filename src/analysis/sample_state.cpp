@@ -1,6 +1,6 @@
 #include "analysis/sample_state.hpp"
 
-namespace pendular {
+namespace pendular::analysis {
 
 SampleState sample_state(const Simulation& sim) {
     SampleState s;
@@ -24,4 +24,4 @@ SampleState sample_state(const Simulation& sim) {
     return s;
 }
 
-} // namespace pendular
+} // namespace pendular::analysis

@@ -2,7 +2,8 @@
 /// Scalar state of a sample: porosity, coordination, counts, water content.
 #include "drivers/simulation.hpp"
 
-namespace pendular {
+namespace pendular::analysis {
+using namespace pendular::drivers;
 
 /// Counts and volumetric measures of the current state.
 struct SampleState {
@@ -20,4 +21,4 @@ struct SampleState {
 /// Measures the state of `sim` (geometry of the last computed step).
 SampleState sample_state(const Simulation& sim);
 
-} // namespace pendular
+} // namespace pendular::analysis

@@ -1,6 +1,6 @@
 #include "analysis/stress.hpp"
 
-namespace pendular {
+namespace pendular::analysis {
 
 LoveWeberStress love_weber_stress(const Simulation& sim) {
     LoveWeberStress s;
@@ -35,4 +35,4 @@ Vec3 wall_stress(const WallSet& walls) {
     return Vec3(walls.axis_stress(0), walls.axis_stress(1), walls.axis_stress(2));
 }
 
-} // namespace pendular
+} // namespace pendular::analysis

@@ -3,7 +3,9 @@
 #include "core/math.hpp"
 #include "drivers/simulation.hpp"
 
-namespace pendular {
+namespace pendular::analysis {
+using namespace pendular::core;
+using namespace pendular::drivers;
 
 /// Love-Weber stress tensors (Pa) over the volume V enclosed by the walls.
 struct LoveWeberStress {
@@ -19,4 +21,4 @@ LoveWeberStress love_weber_stress(const Simulation& sim);
 /// Wall stress (Pa): diagonal, mean of the two opposite walls' force / current face area.
 Vec3 wall_stress(const WallSet& walls);
 
-} // namespace pendular
+} // namespace pendular::analysis

@@ -4,6 +4,7 @@
 #include "core/math.hpp"
 
 namespace pendular::capillary {
+using namespace pendular::core;
 
 std::array<double, curve_order> chebyshev_fit(const std::array<double, curve_order>& values) {
     // Node j sits at t_j = cos(pi j / N), N = curve_order - 1 (t = 2u - 1).

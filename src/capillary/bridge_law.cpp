@@ -12,6 +12,7 @@
 #include <limits>
 
 namespace pendular::capillary {
+using namespace pendular::core;
 namespace {
 
 BridgeContext validated_context(const BridgeLawSpec& spec, bool need_suction) {

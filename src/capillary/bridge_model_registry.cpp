@@ -15,6 +15,7 @@
 #include <vector>
 
 namespace pendular::capillary {
+using namespace pendular::core;
 namespace {
 
 // ---- exact (Laplace-Young) -------------------------------------------------------------------

@@ -18,6 +18,7 @@
 #include <unistd.h>
 
 namespace pendular::capillary {
+using namespace pendular::core;
 namespace {
 
 constexpr int table_format_version = 1;

@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 namespace pendular::capillary {
+using namespace pendular::core;
 
 namespace {
 

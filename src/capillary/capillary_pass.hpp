@@ -26,6 +26,8 @@
 #include <vector>
 
 namespace pendular::capillary {
+using namespace pendular::core;
+using namespace pendular::contact;
 
 /// Suction control: every bridge at the run's imposed suction (the paper).
 struct SuctionMode {

@@ -9,6 +9,7 @@
 #include <limits>
 
 namespace pendular::capillary {
+using namespace pendular::core;
 namespace {
 
 double cap(double d) {

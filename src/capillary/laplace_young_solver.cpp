@@ -15,6 +15,7 @@
 #include <string>
 
 namespace pendular::capillary {
+using namespace pendular::core;
 namespace {
 
 // State along the profile: x, y, phi, revolution volume, interface area.

@@ -13,6 +13,7 @@
 #include <string>
 
 namespace pendular::capillary {
+using namespace pendular::core;
 
 /// Largest contact angle users may set, deg: theta in [0, contact_angle_max_deg]. The range
 /// over which the solver and the tables are tested (docs/physics.md).

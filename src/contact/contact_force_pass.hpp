@@ -6,7 +6,7 @@
 #include <cstddef>
 #include <functional>
 
-namespace pendular {
+namespace pendular::contact {
 
 /// What a dry step runs in compute_summed()'s parallel region besides the pairs, so that the
 /// step forks its threads once (a fork and join cost as much as the displacement check here).
@@ -48,4 +48,4 @@ public:
     virtual void refresh_loads(const ParticleStore& p, ContactTable& t) const = 0;
 };
 
-} // namespace pendular
+} // namespace pendular::contact

@@ -1,6 +1,6 @@
 #pragma once
 /// Parameters every contact law is built from (SI units, angles in degrees as in scenarios).
-namespace pendular {
+namespace pendular::contact {
 
 /// Material constants of the contact law (spec section 2, paper eq. 10 and table 1). Scenario
 /// keys contact.*: their defaults are declared once, in io/dem_fields.cpp (the members are
@@ -14,4 +14,4 @@ struct ContactParams {
     bool operator==(const ContactParams&) const = default;
 };
 
-} // namespace pendular
+} // namespace pendular::contact

@@ -33,7 +33,8 @@
 #include <stdexcept>
 #include <vector>
 
-namespace pendular {
+namespace pendular::contact {
+using namespace pendular::core;
 
 /// Contact pass for any law with
 /// `double elastic(r1, r2, overlap, du, PlainVec3& shear)` returning the normal force,
@@ -631,4 +632,4 @@ private:
     std::size_t owners_pairs_ = 0, owners_spheres_ = 0;
 };
 
-} // namespace pendular
+} // namespace pendular::contact

@@ -7,7 +7,9 @@
 
 #include <string>
 
-namespace pendular {
+namespace pendular::contact {
+using namespace pendular::core;
+using namespace pendular::neighbor;
 
 /// One force computation over all pairs (contact law, capillary law, ...).
 class ForcePass {
@@ -27,4 +29,4 @@ public:
     virtual void load(ArchiveReader&) {}
 };
 
-} // namespace pendular
+} // namespace pendular::contact

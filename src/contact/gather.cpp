@@ -1,6 +1,6 @@
 #include "contact/gather.hpp"
 
-namespace pendular {
+namespace pendular::contact {
 
 void gather_pair_forces(ParticleStore& p, const ContactTable& t, ThreadBalance& balance) {
     balanced_for(balance, p.size(), [&](std::size_t first, std::size_t last) {
@@ -26,4 +26,4 @@ void gather_pair_forces(ParticleStore& p, const ContactTable& t, ThreadBalance& 
     });
 }
 
-} // namespace pendular
+} // namespace pendular::contact

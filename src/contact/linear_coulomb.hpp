@@ -7,7 +7,8 @@
 
 #include <cmath>
 
-namespace pendular {
+namespace pendular::contact {
+using namespace pendular::core;
 
 /// The law for sphere-sphere contacts. `eval` is pure apart from the shear spring it updates.
 struct LinearCoulomb {
@@ -71,4 +72,4 @@ struct LinearCoulomb {
     }
 };
 
-} // namespace pendular
+} // namespace pendular::contact

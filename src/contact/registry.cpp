@@ -4,7 +4,8 @@
 #include "contact/linear_coulomb.hpp"
 #include "core/error.hpp"
 
-namespace pendular {
+namespace pendular::contact {
+using namespace pendular::core;
 
 namespace {
 struct ContactLawRow {
@@ -35,4 +36,4 @@ std::vector<std::string> contact_law_names() {
     return out;
 }
 
-} // namespace pendular
+} // namespace pendular::contact

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-namespace pendular {
+namespace pendular::contact {
 
 /// Builds the contact pass of the named law; InputError naming `contact.law` if unknown.
 std::unique_ptr<ContactForcePass> make_contact_pass(const std::string& law,
@@ -14,4 +14,4 @@ std::unique_ptr<ContactForcePass> make_contact_pass(const std::string& law,
 /// Names of the registered contact laws.
 std::vector<std::string> contact_law_names();
 
-} // namespace pendular
+} // namespace pendular::contact

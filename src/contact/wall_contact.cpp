@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-namespace pendular {
+namespace pendular::contact {
 
 void apply_wall_contacts(ParticleStore& p, WallSet& walls, WallContacts& wc,
                          const ContactParams& params) {
@@ -60,4 +60,4 @@ void sum_wall_loads(WallSet& walls, const WallContacts& wc) {
     }
 }
 
-} // namespace pendular
+} // namespace pendular::contact

@@ -7,7 +7,9 @@
 #include "core/wall_set.hpp"
 #include "neighbor/wall_contacts.hpp"
 
-namespace pendular {
+namespace pendular::contact {
+using namespace pendular::core;
+using namespace pendular::neighbor;
 
 /// Adds the wall forces to p.f, and sets walls.force and walls.stiffness.
 void apply_wall_contacts(ParticleStore& p, WallSet& walls, WallContacts& wc,
@@ -25,4 +27,4 @@ void add_wall_forces(ParticleStore& p, const WallSet& walls, WallContacts& wc,
 /// same sums, in the same order, whatever the threads' ranges were).
 void sum_wall_loads(WallSet& walls, const WallContacts& wc);
 
-} // namespace pendular
+} // namespace pendular::contact

@@ -12,7 +12,7 @@
 #include <type_traits>
 #include <vector>
 
-namespace pendular {
+namespace pendular::core {
 
 /// 64-bit FNV-1a hash of `n` bytes (checksum of checkpoint payloads).
 inline std::uint64_t fnv1a64(const void* data, std::size_t n,
@@ -108,4 +108,4 @@ private:
     std::string what_;
 };
 
-} // namespace pendular
+} // namespace pendular::core

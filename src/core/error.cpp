@@ -3,7 +3,7 @@
 #include <cmath>
 #include <fmt/format.h>
 
-namespace pendular {
+namespace pendular::core {
 
 InputError::InputError(std::string field, const std::string& message)
     : std::runtime_error(fmt::format("{}: {}", field, message)), field_(std::move(field)) {}
@@ -23,4 +23,4 @@ void require_positive(const std::string& field, double value, const std::string&
     }
 }
 
-} // namespace pendular
+} // namespace pendular::core

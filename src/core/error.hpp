@@ -3,7 +3,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace pendular {
+namespace pendular::core {
 
 /// Invalid user input (scenario key, CLI flag, function argument).
 class InputError : public std::runtime_error {
@@ -30,4 +30,4 @@ void require_in_range(const std::string& field, double value, double lo, double 
 /// Throws InputError unless value > 0 (and finite).
 void require_positive(const std::string& field, double value, const std::string& unit = "");
 
-} // namespace pendular
+} // namespace pendular::core

@@ -5,7 +5,7 @@
 #include <limits>
 #include <omp.h>
 
-namespace pendular {
+namespace pendular::core {
 
 namespace {
 inline double damped(double force, double v_mid, double damping) {
@@ -92,4 +92,4 @@ double critical_time_step(const ParticleStore& p, double young_modulus) {
     return dt;
 }
 
-} // namespace pendular
+} // namespace pendular::core

@@ -6,7 +6,7 @@
 
 #include <functional>
 
-namespace pendular {
+namespace pendular::core {
 
 /// Advances velocities by dt*F/m and positions by dt*v (the explicit second-order scheme of
 /// the paper, section 3). Cundall damping scales each force component by
@@ -31,4 +31,4 @@ void leapfrog_team(ParticleStore& p, double dt, double damping, ThreadBalance& b
 /// sphere can have), using the inertial (scaled) mass.
 double critical_time_step(const ParticleStore& p, double young_modulus);
 
-} // namespace pendular
+} // namespace pendular::core

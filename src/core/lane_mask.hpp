@@ -10,7 +10,7 @@
 #include <cstddef>
 #include <cstdint>
 
-namespace pendular::lanes {
+namespace pendular::core::lanes {
 
 /// Bit k set where a[k] < b[k], for k < count <= 64 (false where either is NaN, as `<`).
 inline std::uint64_t less(const double* a, const double* b, std::size_t count) {
@@ -49,4 +49,4 @@ inline std::size_t list(std::uint64_t mask, std::uint8_t* out) {
     return m;
 }
 
-} // namespace pendular::lanes
+} // namespace pendular::core::lanes

@@ -4,7 +4,7 @@
 #include <Eigen/Geometry> // cross products
 #include <numbers>
 
-namespace pendular {
+namespace pendular::core {
 
 using Vec3 = Eigen::Vector3d; ///< 3-vector (m, N, m/s ... as stated by the user)
 using Mat3 = Eigen::Matrix3d; ///< 3x3 tensor
@@ -20,4 +20,4 @@ constexpr double rad_to_deg(double rad) {
     return rad * 180.0 / pi;
 }
 
-} // namespace pendular
+} // namespace pendular::core

@@ -1,6 +1,6 @@
 #include "core/particle_store.hpp"
 
-namespace pendular {
+namespace pendular::core {
 
 void ParticleStore::reserve(std::size_t n) {
     for (auto* a : {&x, &v, &w, &f, &torque}) a->reserve(n);
@@ -39,4 +39,4 @@ double ParticleStore::solid_volume() const {
     return vol;
 }
 
-} // namespace pendular
+} // namespace pendular::core

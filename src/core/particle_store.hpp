@@ -6,7 +6,7 @@
 #include <cstddef>
 #include <vector>
 
-namespace pendular {
+namespace pendular::core {
 
 /// Sphere state in SI units. Index i addresses the same sphere in every array.
 struct ParticleStore {
@@ -34,4 +34,4 @@ struct ParticleStore {
     double solid_volume() const;
 };
 
-} // namespace pendular
+} // namespace pendular::core

@@ -4,7 +4,7 @@
 /// pointer keep the vectoriser from turning a lane's components into registers; this does not.
 #include <cstddef>
 
-namespace pendular {
+namespace pendular::core {
 
 struct PlainVec3 {
     double x, y, z;
@@ -32,4 +32,4 @@ struct PlainVec3 {
     }
 };
 
-} // namespace pendular
+} // namespace pendular::core

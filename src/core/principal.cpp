@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace pendular {
+namespace pendular::core {
 
 Vec3 principal_values(const Mat3& t) {
     Eigen::SelfAdjointEigenSolver<Mat3> solver(0.5 * (t + t.transpose()), Eigen::EigenvaluesOnly);
@@ -27,4 +27,4 @@ AxialLateral axial_lateral_principal(const Mat3& t, int axis) {
     return {ev[best], 0.5 * other};
 }
 
-} // namespace pendular
+} // namespace pendular::core

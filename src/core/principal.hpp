@@ -2,7 +2,7 @@
 /// Principal values of symmetric tensors.
 #include "core/math.hpp"
 
-namespace pendular {
+namespace pendular::core {
 
 /// Eigenvalues of a symmetric 3x3 tensor, sorted descending (s1 >= s2 >= s3).
 Vec3 principal_values(const Mat3& t);
@@ -15,4 +15,4 @@ struct AxialLateral {
 };
 AxialLateral axial_lateral_principal(const Mat3& t, int axis);
 
-} // namespace pendular
+} // namespace pendular::core

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <numbers>
 
-namespace pendular {
+namespace pendular::core {
 
 double Rng::normal() {
     double u1 = uniform();
@@ -12,4 +12,4 @@ double Rng::normal() {
     return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * std::numbers::pi * u2);
 }
 
-} // namespace pendular
+} // namespace pendular::core

@@ -4,7 +4,7 @@
 #include <cstdint>
 #include <random>
 
-namespace pendular {
+namespace pendular::core {
 
 /// Seeded generator with platform-independent uniform deviates.
 class Rng {
@@ -21,4 +21,4 @@ private:
     std::mt19937_64 engine_;
 };
 
-} // namespace pendular
+} // namespace pendular::core

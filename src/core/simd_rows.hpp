@@ -9,7 +9,7 @@
 #include <immintrin.h>
 #define PENDULAR_SIMD_ROWS 1
 
-namespace pendular::simd {
+namespace pendular::core::simd {
 
 /// x, y, z of the 3-vector at p in lanes 0-2 and zero in lane 3, reading nothing past p[2]
 /// (a masked load: the last sphere's record may end the allocation).
@@ -68,5 +68,5 @@ inline void store_vec3x8(__m512d x, __m512d y, __m512d z, double* out) {
 }
 #endif
 
-} // namespace pendular::simd
+} // namespace pendular::core::simd
 #endif

@@ -29,7 +29,7 @@
 #include <immintrin.h>
 #endif
 
-namespace pendular {
+namespace pendular::core {
 
 class SpinBarrier {
 public:
@@ -100,4 +100,4 @@ private:
     alignas(64) std::atomic<int> sleepers_{0};
 };
 
-} // namespace pendular
+} // namespace pendular::core

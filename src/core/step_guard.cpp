@@ -5,7 +5,7 @@
 #include <cmath>
 #include <fmt/format.h>
 
-namespace pendular {
+namespace pendular::core {
 
 void check_state(const ParticleStore& p, long step, double dt) {
     for (std::size_t i = 0; i < p.size(); ++i) {
@@ -30,4 +30,4 @@ void check_state(const ParticleStore& p, long step, double dt) {
     }
 }
 
-} // namespace pendular
+} // namespace pendular::core

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace pendular {
+namespace pendular::core {
 
 namespace {
 /// Fraction of the way to the measured shares per call: one step's timing is noisy (an
@@ -68,4 +68,4 @@ void ThreadBalance::update(int nt) {
     for (std::size_t t = 0; t < m; ++t) share_[t] += follow * (target_[t] - share_[t]);
 }
 
-} // namespace pendular
+} // namespace pendular::core

@@ -16,7 +16,7 @@
 #include <cstdint>
 #include <vector>
 
-namespace pendular {
+namespace pendular::core {
 
 class ThreadBalance {
 public:
@@ -63,4 +63,4 @@ template <class Body> void balanced_for(ThreadBalance& balance, std::size_t n, B
     balance.update(used);
 }
 
-} // namespace pendular
+} // namespace pendular::core

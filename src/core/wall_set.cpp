@@ -1,6 +1,6 @@
 #include "core/wall_set.hpp"
 
-namespace pendular {
+namespace pendular::core {
 
 void WallSet::fix_all() {
     for (int k = 0; k < count; ++k) {
@@ -16,4 +16,4 @@ void WallSet::servo_all(double stress) {
     }
 }
 
-} // namespace pendular
+} // namespace pendular::core

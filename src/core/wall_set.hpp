@@ -6,7 +6,7 @@
 
 #include <array>
 
-namespace pendular {
+namespace pendular::core {
 
 /// How a wall moves.
 enum class WallControl {
@@ -48,4 +48,4 @@ struct WallSet {
     void servo_all(double stress);
 };
 
-} // namespace pendular
+} // namespace pendular::core

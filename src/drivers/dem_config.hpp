@@ -8,7 +8,8 @@
 #include <string>
 #include <vector>
 
-namespace pendular {
+namespace pendular::drivers {
+using namespace pendular::contact;
 
 /// Everything a DEM run needs (SI units, angles in degrees). Every member is a scenario key of
 /// `pendular run`, whose default, unit, range and meaning are declared once, in
@@ -46,4 +47,4 @@ struct DemConfig {
     bool operator==(const DemConfig&) const = default;
 };
 
-} // namespace pendular
+} // namespace pendular::drivers

@@ -1,6 +1,6 @@
 #include "drivers/equilibrium.hpp"
 
-namespace pendular {
+namespace pendular::drivers {
 
 double unbalanced_force(const Simulation& sim) {
     const auto& p = sim.particles;
@@ -25,4 +25,4 @@ double unbalanced_force(const Simulation& sim) {
     return (resultant / double(p.size())) / (contact / double(n));
 }
 
-} // namespace pendular
+} // namespace pendular::drivers

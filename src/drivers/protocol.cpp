@@ -8,7 +8,8 @@
 #include <chrono>
 #include <fmt/format.h>
 
-namespace pendular {
+namespace pendular::drivers {
+using namespace pendular::core;
 
 void choose_time_step(Simulation& sim, const RunControl& control) {
     const double critical = critical_time_step(sim.particles, sim.contact->params().young_modulus);
@@ -115,4 +116,4 @@ RunEnd Protocol::advance(Simulation& sim, const RunControl& control, ProtocolCur
     return end;
 }
 
-} // namespace pendular
+} // namespace pendular::drivers

@@ -8,16 +8,18 @@
 #include <memory>
 #include <vector>
 
-namespace pendular {
+namespace pendular::drivers {
 
 /// How the runner steps, checks, records and reports.
 struct RunControl {
-    int check_every = 50;            ///< steps between equilibrium checks / stage controls
-    long max_stage_steps = 20000000; ///< a stage that runs longer stops the run with a diagnostic
-    double dt_safety = 0.5;          ///< time step = safety * critical step
-    double fixed_dt = 0.0;           ///< > 0: use this time step (s) instead
-    long record_every = 1000;        ///< steps between series records (and at each stage end)
-    double progress_seconds = 2.0;   ///< wall seconds between progress callbacks
+    // The numerics below come from the scenario (run/experiment's make_run_control), whose
+    // declarations hold their defaults.
+    int check_every = 0;           ///< steps between equilibrium checks / stage controls
+    long max_stage_steps = 0;      ///< a stage that runs longer stops the run with a diagnostic
+    double dt_safety = 0.0;        ///< time step = safety * critical step
+    double fixed_dt = 0.0;         ///< > 0: use this time step (s) instead
+    long record_every = 1000;      ///< steps between series records (and at each stage end)
+    double progress_seconds = 2.0; ///< wall seconds between progress callbacks
     /// Called on every record with the running stage and whether the stage just ended.
     std::function<void(const Simulation&, const Stage&, bool stage_end)> on_record;
     /// Called every `progress_seconds`: stage, steps per second, estimated seconds left (-1 =
@@ -77,4 +79,4 @@ private:
 /// or the fixed step, which is rejected if above the critical step).
 void choose_time_step(Simulation& sim, const RunControl& control);
 
-} // namespace pendular
+} // namespace pendular::drivers

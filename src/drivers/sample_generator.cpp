@@ -10,7 +10,9 @@
 #include <fmt/format.h>
 #include <numeric>
 
-namespace pendular {
+namespace pendular::drivers {
+using namespace pendular::core;
+using namespace pendular::neighbor;
 
 namespace {
 double inverse_cdf(const std::vector<std::array<double, 2>>& t, double u) {
@@ -163,4 +165,4 @@ void generate_cloud(const CloudParams& params, ParticleStore& p, WallSet& walls)
     walls.fix_all();
 }
 
-} // namespace pendular
+} // namespace pendular::drivers

@@ -10,7 +10,8 @@
 #include <string>
 #include <vector>
 
-namespace pendular {
+namespace pendular::drivers {
+using namespace pendular::core;
 
 /// A grain-size distribution (scenario keys sample.d_min, d_max, grading, grading_basis; their
 /// defaults are declared once, in io/dem_fields.cpp: see io::default_dem_config()).
@@ -48,4 +49,4 @@ void generate_cloud(const CloudParams& params, ParticleStore& p, WallSet& walls)
 /// state arrays move together. Only valid before any pair exists.
 void sort_spatially(ParticleStore& p, double cell);
 
-} // namespace pendular
+} // namespace pendular::drivers

@@ -8,7 +8,9 @@
 #include <cmath>
 #include <omp.h>
 
-namespace pendular {
+namespace pendular::drivers {
+using namespace pendular::core;
+using namespace pendular::contact;
 
 void Simulation::refresh_neighbors() {
     double range = contact->range(particles);
@@ -114,4 +116,4 @@ void Simulation::move_walls() {
     }
 }
 
-} // namespace pendular
+} // namespace pendular::drivers

@@ -13,7 +13,10 @@
 #include <memory>
 #include <vector>
 
-namespace pendular {
+namespace pendular::drivers {
+using namespace pendular::core;
+using namespace pendular::neighbor;
+using namespace pendular::contact;
 
 /// Gains of the wall stress servo.
 struct ServoParams {
@@ -68,4 +71,4 @@ private:
     ThreadBalance gather_balance_, integrate_balance_; ///< threads' sphere ranges
 };
 
-} // namespace pendular
+} // namespace pendular::drivers

@@ -5,7 +5,7 @@
 
 #include <string>
 
-namespace pendular {
+namespace pendular::drivers {
 
 /// What a stage does: the runner, the recorder and the outputs decide by kind, never by name.
 enum class StageKind {
@@ -73,4 +73,4 @@ public:
     virtual void load(ArchiveReader&, Simulation&, bool /*begun*/) {}
 };
 
-} // namespace pendular
+} // namespace pendular::drivers

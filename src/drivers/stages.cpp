@@ -6,7 +6,7 @@
 #include <cmath>
 #include <fmt/format.h>
 
-namespace pendular {
+namespace pendular::drivers {
 
 namespace {
 double mean_wall_stress(const WallSet& w) {
@@ -189,4 +189,4 @@ void TriaxialCompression::load(ArchiveReader& a, Simulation&, bool) {
     for (double* v : {&h0_, &v0_, &rate_, &rate_cap_, &rate_min_used_, &rate_max_used_}) a.get(*v);
 }
 
-} // namespace pendular
+} // namespace pendular::drivers

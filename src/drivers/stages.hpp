@@ -2,7 +2,7 @@
 /// The stages of the paper's protocol (spec section 4).
 #include "drivers/stage.hpp"
 
-namespace pendular {
+namespace pendular::drivers {
 
 /// True when every wall's stress is within `rel_tol` of `target` (Pa).
 bool walls_at_stress(const WallSet& walls, double target, double rel_tol);
@@ -84,4 +84,4 @@ private:
     double rate_min_used_ = 0.0, rate_max_used_ = 0.0;
 };
 
-} // namespace pendular
+} // namespace pendular::drivers

@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-namespace pendular {
+namespace pendular::drivers {
 
 double AdaptiveStrainRate::next(double rate, double unbalanced, double tolerance, double ceiling) {
     const double u = unbalanced / tolerance;
@@ -16,4 +16,4 @@ double AdaptiveStrainRate::next(double rate, double unbalanced, double tolerance
     return std::clamp(rate * factor, floor_ratio * ceiling, ceiling);
 }
 
-} // namespace pendular
+} // namespace pendular::drivers

@@ -10,7 +10,7 @@
 /// hard only above the tolerance let the events of a 10 000-sphere triaxial reach 1.4 times
 /// the tolerance: docs/decisions/adaptive-strain-rate.md).
 
-namespace pendular {
+namespace pendular::drivers {
 
 struct AdaptiveStrainRate {
     static constexpr double raise_below = 0.3;      ///< u below which the rate rises
@@ -25,4 +25,4 @@ struct AdaptiveStrainRate {
     static double next(double rate, double unbalanced, double tolerance, double ceiling);
 };
 
-} // namespace pendular
+} // namespace pendular::drivers

@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <fmt/format.h>
 
-namespace pendular {
+namespace pendular::drivers {
 
 void Wetting::begin(Simulation& sim) {
     const auto& r = sim.particles.radius;
@@ -68,4 +68,4 @@ std::string Wetting::state(const Simulation& sim) const {
                        sim.walls.axis_stress(2) * 1e-3, pass_ ? pass_->states_in_use() : 0);
 }
 
-} // namespace pendular
+} // namespace pendular::drivers

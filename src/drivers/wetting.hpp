@@ -5,7 +5,7 @@
 #include "capillary/capillary_pass.hpp"
 #include "drivers/stage.hpp"
 
-namespace pendular {
+namespace pendular::drivers {
 
 /// The wetting stage. The capillary pass (and its tables) is built at begin(), once the
 /// radii are final, and stays in the simulation for the following stages.
@@ -34,4 +34,4 @@ private:
     bool first_step_ = true;
 };
 
-} // namespace pendular
+} // namespace pendular::drivers

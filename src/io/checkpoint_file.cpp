@@ -12,6 +12,7 @@
 #include <unistd.h>
 
 namespace pendular::io {
+using namespace pendular::core;
 
 namespace {
 

@@ -9,6 +9,7 @@
 #include <toml++/toml.h>
 
 namespace pendular::io {
+using namespace pendular::core;
 
 namespace {
 std::vector<std::string> split(const std::string& line) {

@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 namespace pendular::io {
+using namespace pendular::core;
 
 DemConfig to_dem_config(const Parameters& p) {
     DemConfig c;

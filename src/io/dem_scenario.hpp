@@ -7,6 +7,7 @@
 #include <vector>
 
 namespace pendular::io {
+using namespace pendular::drivers;
 
 /// Declarations of every `pendular run` parameter (interface.md's keys and more).
 const std::vector<FieldSpec>& dem_fields();

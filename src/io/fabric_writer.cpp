@@ -6,6 +6,7 @@
 #include <fstream>
 
 namespace pendular::io {
+using namespace pendular::core;
 
 void write_fabric_csv(const std::string& path, const FabricSnapshot& f, double eps_axial) {
     std::ofstream out(path);

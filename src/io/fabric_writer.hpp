@@ -5,6 +5,7 @@
 #include <string>
 
 namespace pendular::io {
+using namespace pendular::analysis;
 
 /// Writes a snapshot: theta_min, theta_max, theta_mid (deg), then for contacts and menisci
 /// the count, P(n) (isotropic = 1) with its standard error, and <F.l>_n / mean.

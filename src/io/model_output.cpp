@@ -6,6 +6,7 @@
 #include <fstream>
 
 namespace pendular::io {
+using namespace pendular::core;
 
 void write_text(const std::filesystem::path& path, const std::string& text) {
     if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());

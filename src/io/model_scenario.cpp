@@ -8,6 +8,7 @@
 #include <limits>
 
 namespace pendular::io {
+using namespace pendular::core;
 
 namespace {
 FieldSpec real(std::string key, std::string unit, double def, double lo, double hi, bool lo_ex,

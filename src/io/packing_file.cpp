@@ -9,7 +9,9 @@
 #include <fstream>
 #include <sstream>
 
-namespace pendular {
+namespace pendular::io {
+using namespace pendular::core;
+using namespace pendular::drivers;
 
 void read_packing(const std::string& path, double density, ParticleStore& p, WallSet& walls) {
     std::ifstream in(path);
@@ -80,4 +82,4 @@ void write_packing(const std::string& path, const ParticleStore& p, const WallSe
                            p.radius[i]);
 }
 
-} // namespace pendular
+} // namespace pendular::io

@@ -7,7 +7,8 @@
 
 #include <string>
 
-namespace pendular {
+namespace pendular::io {
+using namespace pendular::core;
 
 /// Reads spheres (and the box, else the spheres' bounding box) from `path`. Errors name the
 /// file and line (malformed numbers, radius <= 0, fewer than 2 spheres).
@@ -16,4 +17,4 @@ void read_packing(const std::string& path, double density, ParticleStore& p, Wal
 /// Writes the spheres and the box to `path`.
 void write_packing(const std::string& path, const ParticleStore& p, const WallSet& walls);
 
-} // namespace pendular
+} // namespace pendular::io

@@ -10,6 +10,7 @@
 #include <toml++/toml.h>
 
 namespace pendular::io {
+using namespace pendular::core;
 
 namespace {
 

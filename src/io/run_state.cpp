@@ -2,7 +2,7 @@
 
 #include <fmt/format.h>
 
-namespace pendular {
+namespace pendular::io {
 
 namespace {
 
@@ -145,4 +145,4 @@ void load_run_state(ArchiveReader& a, Simulation& sim, Protocol& protocol, Proto
     }
 }
 
-} // namespace pendular
+} // namespace pendular::io

@@ -6,7 +6,9 @@
 #include "core/archive.hpp"
 #include "drivers/protocol.hpp"
 
-namespace pendular {
+namespace pendular::io {
+using namespace pendular::core;
+using namespace pendular::drivers;
 
 /// Writes everything that affects later steps: particle arrays (with mass scaling), walls,
 /// pair table (history, bridge slots, current-step outputs), wall candidates, neighbour-list
@@ -23,4 +25,4 @@ void load_run_state(ArchiveReader& a, Simulation& sim, Protocol& protocol, Proto
 /// two runs with equal hashes are in the same state bit for bit (summary.json's state_hash).
 std::uint64_t state_hash(const Simulation& sim);
 
-} // namespace pendular
+} // namespace pendular::io

@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 namespace pendular::io {
+using namespace pendular::core;
 
 const std::vector<std::string>& series_columns() {
     static const std::vector<std::string> columns = {"step",

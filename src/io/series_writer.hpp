@@ -8,6 +8,7 @@
 #include <vector>
 
 namespace pendular::io {
+using namespace pendular::analysis;
 
 /// Column names of series.csv, in order.
 const std::vector<std::string>& series_columns();

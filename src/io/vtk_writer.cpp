@@ -7,6 +7,7 @@
 #include <type_traits>
 
 namespace pendular::io {
+using namespace pendular::core;
 
 namespace {
 

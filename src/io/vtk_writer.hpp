@@ -14,6 +14,8 @@
 #include <vector>
 
 namespace pendular::io {
+using namespace pendular::core;
+using namespace pendular::drivers;
 
 /// Interaction kinds in interactions_*.vtp.
 enum VtkInteractionKind : int { vtk_contact = 1, vtk_meniscus = 2 };

@@ -8,6 +8,7 @@
 #include <cmath>
 
 namespace pendular::model {
+using namespace pendular::core;
 
 const std::vector<FitParameter>& fit_parameter_table() {
     static const std::vector<FitParameter> table = {

@@ -7,6 +7,7 @@
 #include <sstream>
 
 namespace pendular::model {
+using namespace pendular::core;
 
 ModelConfig model_path_for(const DemCurves& run, ModelConfig base) {
     base.confining_pressure = run.confining_pressure;

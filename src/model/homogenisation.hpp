@@ -10,6 +10,7 @@
 #include <vector>
 
 namespace pendular::model {
+using namespace pendular::core;
 
 /// Fabric tensor per unit volume A = rho sum_a w_a l_a^2 n^a (x) n^a (1/m), rho = N/V (1/m^3).
 Mat3 fabric_tensor(const SphereRule& rule, const std::vector<double>& lengths, double rho);

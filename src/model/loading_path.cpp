@@ -8,6 +8,7 @@
 #include <optional>
 
 namespace pendular::model {
+using namespace pendular::core;
 
 namespace {
 constexpr int axis = 1; // axial direction Y, as in the DEM

@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 namespace pendular::model {
+using namespace pendular::core;
 
 namespace {
 /// Throws InputError unless lo <= v < hi (finite): a half-open domain bound.

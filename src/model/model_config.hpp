@@ -7,6 +7,7 @@
 #include <string>
 
 namespace pendular::model {
+using namespace pendular::core;
 
 /// Which quantity stays constant in a wet test (spec section 4).
 enum class WaterControl {

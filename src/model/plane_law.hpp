@@ -6,6 +6,7 @@
 #include "core/math.hpp"
 
 namespace pendular::model {
+using namespace pendular::core;
 
 /// Constants of the plane law that do not change during a test.
 struct PlaneConstants {

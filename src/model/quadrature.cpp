@@ -7,6 +7,7 @@
 #include <cmath>
 
 namespace pendular::model {
+using namespace pendular::core;
 
 namespace {
 

@@ -8,6 +8,7 @@
 #include <vector>
 
 namespace pendular::model {
+using namespace pendular::core;
 
 /// A hemisphere rule: directions n_a (unit vectors) and weights w_a (sum 1).
 struct SphereRule {

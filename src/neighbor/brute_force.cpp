@@ -1,6 +1,6 @@
 #include "neighbor/brute_force.hpp"
 
-namespace pendular {
+namespace pendular::neighbor {
 
 void brute_force_pairs(const std::vector<Vec3>& x, const std::vector<double>& radius, double extra,
                        std::vector<std::uint32_t>& out_i, std::vector<std::uint32_t>& out_j) {
@@ -16,4 +16,4 @@ void brute_force_pairs(const std::vector<Vec3>& x, const std::vector<double>& ra
         }
 }
 
-} // namespace pendular
+} // namespace pendular::neighbor

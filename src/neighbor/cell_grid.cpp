@@ -4,7 +4,7 @@
 #include <cmath>
 #include <omp.h>
 
-namespace pendular {
+namespace pendular::neighbor {
 
 Eigen::Vector3i CellGrid::cell_of(const Vec3& p) const {
     Eigen::Vector3i c;
@@ -121,4 +121,4 @@ void CellGrid::pairs_within(const std::vector<Vec3>& x, const std::vector<double
     }
 }
 
-} // namespace pendular
+} // namespace pendular::neighbor

@@ -5,7 +5,8 @@
 #include <cstdint>
 #include <vector>
 
-namespace pendular {
+namespace pendular::neighbor {
+using namespace pendular::core;
 
 /// Spheres binned into cubic cells of side >= the largest interaction cutoff.
 class CellGrid {
@@ -32,4 +33,4 @@ private:
     std::vector<std::vector<std::uint32_t>> part_i_, part_j_, found_;
 };
 
-} // namespace pendular
+} // namespace pendular::neighbor

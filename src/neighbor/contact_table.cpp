@@ -2,7 +2,7 @@
 
 #include <stdexcept>
 
-namespace pendular {
+namespace pendular::neighbor {
 
 namespace {
 constexpr std::uint32_t no_pair = 0xFFFFFFFFu;
@@ -113,4 +113,4 @@ void ContactTable::merge_pairs(const std::vector<std::uint32_t>& new_i,
     build_csr(n_spheres);
 }
 
-} // namespace pendular
+} // namespace pendular::neighbor

@@ -8,7 +8,8 @@
 #include <cstdint>
 #include <vector>
 
-namespace pendular {
+namespace pendular::neighbor {
+using namespace pendular::core;
 
 /// What a pair applies to its two spheres in the current step: the sum of every pass's force
 /// on j (on i it is the opposite) and what the torques derive from. One aligned cache line per
@@ -101,4 +102,4 @@ private:
     std::vector<std::uint32_t> scratch_index_;
 };
 
-} // namespace pendular
+} // namespace pendular::neighbor

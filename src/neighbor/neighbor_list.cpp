@@ -4,7 +4,7 @@
 #include <cmath>
 #include <omp.h>
 
-namespace pendular {
+namespace pendular::neighbor {
 
 void NeighborList::save(ArchiveWriter& a) const {
     a.put(skin_);
@@ -105,4 +105,4 @@ bool NeighborList::update(const ParticleStore& p, const WallSet& walls, ContactT
     return true;
 }
 
-} // namespace pendular
+} // namespace pendular::neighbor

@@ -9,7 +9,8 @@
 #include "neighbor/contact_table.hpp"
 #include "neighbor/wall_contacts.hpp"
 
-namespace pendular {
+namespace pendular::neighbor {
+using namespace pendular::core;
 
 /// Verlet-list manager of the pair and sphere-wall candidate lists.
 class NeighborList {
@@ -61,4 +62,4 @@ private:
     std::vector<std::uint32_t> scratch_i_, scratch_j_;
 };
 
-} // namespace pendular
+} // namespace pendular::neighbor

@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <vector>
 
-namespace pendular {
+namespace pendular::neighbor {
 
 /// Sphere-wall candidates, sorted by (sphere, wall).
 struct WallContacts {
@@ -27,4 +27,4 @@ struct WallContacts {
     }
 };
 
-} // namespace pendular
+} // namespace pendular::neighbor

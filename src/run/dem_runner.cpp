@@ -13,7 +13,10 @@
 #include <fstream>
 #include <omp.h>
 
-namespace pendular::io {
+namespace pendular::run {
+using namespace pendular::core;
+using namespace pendular::drivers;
+using namespace pendular::io;
 
 namespace {
 
@@ -251,4 +254,4 @@ std::vector<std::pair<std::string, std::filesystem::path>> DemRunner::outputs() 
     return out;
 }
 
-} // namespace pendular::io
+} // namespace pendular::run

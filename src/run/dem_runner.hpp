@@ -18,7 +18,8 @@
 #include <utility>
 #include <vector>
 
-namespace pendular::io {
+namespace pendular::run {
+using namespace pendular::io;
 
 /// How a run reports and when it stops.
 struct DemRunnerOptions {
@@ -102,4 +103,4 @@ private:
 /// Human-readable duration for the ETA ("12s", "3m05s", "2h10m"; "?" when negative).
 std::string format_eta(double seconds);
 
-} // namespace pendular::io
+} // namespace pendular::run

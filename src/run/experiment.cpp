@@ -8,7 +8,10 @@
 #include <algorithm>
 #include <cmath>
 
-namespace pendular {
+namespace pendular::run {
+using namespace pendular::contact;
+using namespace pendular::drivers;
+using namespace pendular::io;
 
 Simulation build_simulation(const DemConfig& config) {
     Simulation sim;
@@ -89,4 +92,4 @@ RunControl make_run_control(const DemConfig& c) {
     return rc;
 }
 
-} // namespace pendular
+} // namespace pendular::run

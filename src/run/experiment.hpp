@@ -5,7 +5,8 @@
 #include "drivers/protocol.hpp"
 #include "drivers/simulation.hpp"
 
-namespace pendular {
+namespace pendular::run {
+using namespace pendular::drivers;
 
 /// Builds the sample (generated or loaded), the walls, the laws and the numerics.
 Simulation build_simulation(const DemConfig& config);
@@ -18,4 +19,4 @@ Protocol build_protocol(const DemConfig& config);
 /// RunControl filled from the configuration's numerics.
 RunControl make_run_control(const DemConfig& config);
 
-} // namespace pendular
+} // namespace pendular::run

@@ -10,7 +10,11 @@
 
 #include <fstream>
 
-namespace pendular::io {
+namespace pendular::run {
+using namespace pendular::core;
+using namespace pendular::drivers;
+using namespace pendular::analysis;
+using namespace pendular::io;
 
 RunRecorder::RunRecorder(const std::filesystem::path& outdir, const OutputConfig& output,
                          double final_axial_strain, double contact_angle_deg, bool resume)
@@ -197,4 +201,4 @@ nlohmann::json RunRecorder::finish(const Simulation& sim, const RunStats& stats,
     return j;
 }
 
-} // namespace pendular::io
+} // namespace pendular::run

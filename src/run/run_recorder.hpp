@@ -12,7 +12,11 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 
-namespace pendular::io {
+namespace pendular::run {
+using namespace pendular::core;
+using namespace pendular::drivers;
+using namespace pendular::analysis;
+using namespace pendular::io;
 
 /// Records a run into OUTDIR.
 class RunRecorder {
@@ -54,4 +58,4 @@ private:
     double fused_initial_ = 0.0;
 };
 
-} // namespace pendular::io
+} // namespace pendular::run

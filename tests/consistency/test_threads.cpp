@@ -11,6 +11,10 @@
 #include <stdexcept>
 
 using namespace pendular;
+using namespace pendular::contact;
+using namespace pendular::drivers;
+using namespace pendular::io;
+using namespace pendular::run;
 
 namespace {
 Simulation run_steps(int threads, int steps, double skin = io::default_dem_config().verlet_skin,

@@ -12,11 +12,12 @@ int main() {
     try {
         p.apply_set("contact.damping=1.5");
         return 1;
-    } catch (const pendular::InputError& e) {
+    } catch (const pendular::core::InputError& e) {
         if (e.field() != "contact.damping") return 2;
     }
     p.apply_set("sample.spheres=20");
-    pendular::Simulation sim = pendular::build_simulation(pendular::io::to_dem_config(p));
+    pendular::drivers::Simulation sim =
+        pendular::run::build_simulation(pendular::io::to_dem_config(p));
     if (sim.particles.size() != 20) return 3;
     pendular::capillary::BridgeQuery q;
     q.r1 = q.r2 = 1e-4;

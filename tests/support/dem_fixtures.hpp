@@ -5,6 +5,9 @@
 #include "io/dem_scenario.hpp"
 
 namespace pendular::test {
+using namespace pendular::contact;
+using namespace pendular::drivers;
+using namespace pendular::io;
 
 /// An empty simulation with the linear Coulomb law, no damping, walls far away (fixed). The
 /// contact parameters default to the scenario's (E = 150 MPa, Kt/Kn = 0.5, 30 deg).

@@ -3,6 +3,7 @@
 #include "io/model_scenario.hpp"
 
 namespace pendular::test {
+using namespace pendular::io;
 
 /// The model's default configuration (the scenario's declared defaults) with the grain radius
 /// the model tests were written for, R = 22.5 um (2R = the paper's d50 rounded; the scenario

@@ -10,6 +10,7 @@
 #include <limits>
 
 using namespace pendular;
+using namespace pendular::core;
 using namespace pendular::capillary;
 
 namespace {

@@ -15,6 +15,7 @@
 #include <unistd.h>
 
 using namespace pendular;
+using namespace pendular::core;
 using namespace pendular::capillary;
 
 namespace {

@@ -14,6 +14,7 @@
 #include <string>
 
 using namespace pendular;
+using namespace pendular::core;
 using namespace pendular::capillary;
 
 namespace {

@@ -12,6 +12,9 @@
 #include <gtest/gtest.h>
 
 using namespace pendular;
+using namespace pendular::core;
+using namespace pendular::io;
+using namespace pendular::run;
 namespace fs = std::filesystem;
 
 namespace {
@@ -105,7 +108,7 @@ TEST(Checkpoint, FileRoundTripAndRefusals) {
 
 TEST(Checkpoint, ResumeInProcessIsBitwiseExact) {
     const fs::path d = fresh_dir("ckpt-resume");
-    io::DemRunner run(small_wet_run(1000000000), d);
+    run::DemRunner run(small_wet_run(1000000000), d);
     // Into the wetting stage (bridges exist), checkpoint, then go on.
     while (run.stage_name() != "isotropic")
         ASSERT_NE(run.advance(run.cursor().stage + 1), RunEnd::Stopped);
@@ -120,7 +123,7 @@ TEST(Checkpoint, ResumeInProcessIsBitwiseExact) {
     const auto hash = state_hash(run.simulation());
     const long rebuilds = run.simulation().neighbors.rebuilds();
 
-    auto resumed = io::DemRunner::resume(d);
+    auto resumed = run::DemRunner::resume(d);
     EXPECT_EQ(resumed->simulation().step, step);
     EXPECT_EQ(resumed->last_checkpoint(), ckpt);
     resumed->advance(SIZE_MAX, 3000);
@@ -132,7 +135,7 @@ TEST(Checkpoint, ResumeInProcessIsBitwiseExact) {
 TEST(Checkpoint, NoCheckpointIsAClearError) {
     const fs::path d = fresh_dir("ckpt-none");
     try {
-        io::DemRunner::resume(d);
+        run::DemRunner::resume(d);
         FAIL();
     } catch (const InputError& e) {
         EXPECT_NE(std::string(e.what()).find("no checkpoint"), std::string::npos);

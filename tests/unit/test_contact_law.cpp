@@ -9,6 +9,10 @@
 #include <gtest/gtest.h>
 
 using namespace pendular;
+using namespace pendular::core;
+using namespace pendular::contact;
+using namespace pendular::drivers;
+using namespace pendular::io;
 
 TEST(LinearCoulomb, NormalStiffnessAndElasticShear) {
     ContactParams p = io::default_dem_config().contact;

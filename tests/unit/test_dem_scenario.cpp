@@ -8,6 +8,8 @@
 #include <gtest/gtest.h>
 
 using namespace pendular;
+using namespace pendular::core;
+using namespace pendular::io;
 
 namespace {
 std::string error_of(const std::string& assignment) {

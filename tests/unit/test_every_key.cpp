@@ -5,9 +5,9 @@
 // stages' settings, the run control). A key declared for a capability that does not exist yet
 // must be rejected with an error naming it. A new key that is declared but not wired fails here.
 #include "core/error.hpp"
-#include "drivers/experiment.hpp"
 #include "io/dem_scenario.hpp"
 #include "io/model_scenario.hpp"
+#include "run/experiment.hpp"
 
 #include <cmath>
 #include <filesystem>
@@ -18,7 +18,9 @@
 #include <set>
 
 using namespace pendular;
+using namespace pendular::core;
 using namespace pendular::io;
+using namespace pendular::run;
 
 namespace {
 

@@ -7,6 +7,8 @@
 #include <gtest/gtest.h>
 
 using namespace pendular;
+using namespace pendular::core;
+using namespace pendular::analysis;
 
 TEST(Fabric, IsotropicDirectionsAreFlat) {
     Rng rng(42);

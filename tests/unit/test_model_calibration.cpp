@@ -13,6 +13,8 @@
 #include <gtest/gtest.h>
 
 using namespace pendular;
+using namespace pendular::core;
+using namespace pendular::io;
 using namespace pendular::model;
 
 namespace {

@@ -12,6 +12,7 @@
 #include <random>
 
 using namespace pendular;
+using namespace pendular::core;
 using namespace pendular::model;
 
 TEST(ModelPlaneLaw, StiffnessPowerLaw) {

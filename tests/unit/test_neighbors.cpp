@@ -9,6 +9,10 @@
 #include <gtest/gtest.h>
 
 using namespace pendular;
+using namespace pendular::core;
+using namespace pendular::neighbor;
+using namespace pendular::contact;
+using namespace pendular::drivers;
 
 TEST(CellGrid, EqualsBruteForce) {
     Rng rng(3);

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 using namespace pendular;
+using namespace pendular::core;
 using namespace pendular::io;
 
 namespace {

@@ -13,7 +13,7 @@
 #include <unistd.h>
 #include <vector>
 
-namespace pendular {
+namespace pendular::core {
 namespace {
 
 #if defined(PENDULAR_SIMD_ROWS)
@@ -119,4 +119,4 @@ TEST(SimdRows, NotCompiledWithoutAvx2) {
 #endif
 
 } // namespace
-} // namespace pendular
+} // namespace pendular::core

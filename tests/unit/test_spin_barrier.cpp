@@ -10,6 +10,7 @@
 #include <vector>
 
 using namespace pendular;
+using namespace pendular::core;
 
 TEST(SpinBarrier, NoThreadPassesEarlyAndWritesAreSeen) {
     for (int threads : {2, 3}) { // 3: more threads than the test's cores, waits must yield

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 using namespace pendular;
+using namespace pendular::drivers;
 using A = AdaptiveStrainRate;
 
 namespace {

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 using namespace pendular;
+using namespace pendular::core;
 
 namespace {
 /// Feeds `calls` measurements in which thread t runs `speed[t]` items per second.

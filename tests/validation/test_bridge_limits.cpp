@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 using namespace pendular;
+using namespace pendular::core;
 using namespace pendular::capillary;
 
 // Small bridges between equal touching spheres: F -> 2 pi gamma R cos(theta) (Derjaguin; e.g.

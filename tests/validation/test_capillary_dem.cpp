@@ -12,6 +12,12 @@
 #include <gtest/gtest.h>
 
 using namespace pendular;
+using namespace pendular::core;
+using namespace pendular::contact;
+using namespace pendular::drivers;
+using namespace pendular::analysis;
+using namespace pendular::io;
+using namespace pendular::run;
 using namespace pendular::capillary;
 
 namespace {

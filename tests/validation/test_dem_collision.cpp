@@ -7,6 +7,10 @@
 #include <gtest/gtest.h>
 
 using namespace pendular;
+using namespace pendular::core;
+using namespace pendular::contact;
+using namespace pendular::drivers;
+using namespace pendular::io;
 
 namespace {
 double kinetic_energy(const ParticleStore& p) {

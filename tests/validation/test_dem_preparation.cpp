@@ -9,6 +9,10 @@
 #include <gtest/gtest.h>
 
 using namespace pendular;
+using namespace pendular::drivers;
+using namespace pendular::analysis;
+using namespace pendular::io;
+using namespace pendular::run;
 
 namespace {
 struct Prepared {

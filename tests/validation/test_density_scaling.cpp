@@ -3,7 +3,6 @@
 // strain within the scatter of a 150-sphere sample (both runs start from one prepared sample).
 #include "analysis/record.hpp"
 #include "drivers/equilibrium.hpp"
-#include "drivers/packing_file.hpp"
 #include "io/dem_scenario.hpp"
 #include "io/packing_file.hpp"
 #include "run/experiment.hpp"
@@ -12,6 +11,10 @@
 #include <gtest/gtest.h>
 
 using namespace pendular;
+using namespace pendular::drivers;
+using namespace pendular::analysis;
+using namespace pendular::io;
+using namespace pendular::run;
 
 namespace {
 struct Curve {

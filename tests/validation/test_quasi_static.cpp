@@ -20,6 +20,9 @@
 #include <vector>
 
 using namespace pendular;
+using namespace pendular::drivers;
+using namespace pendular::io;
+using namespace pendular::run;
 
 namespace {
 void expect_quasi_static(const std::string& mode) {
