@@ -1,6 +1,6 @@
 # Installation: the CLI, the static libraries with their headers (include/pendular/<layer>/),
 # a CMake package (find_package(pendular) -> pendular::pendular and one target per layer) and
-# the Python module (lib/python3/dist-packages, see README).
+# the Python module (lib/python3/dist-packages, see docs/usage.md).
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 

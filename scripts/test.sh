@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Builds pendular and runs the whole test suite (ctest: unit, consistency, validation,
-# regression, python, format). Extra arguments go to ctest, e.g. -L unit.
+# python, package, format). Extra arguments go to ctest, e.g. -L unit.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/build.sh

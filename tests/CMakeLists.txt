@@ -2,7 +2,7 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # pendular_test(NAME LABEL [PROCESSORS N] LIBS... SOURCES...): one GoogleTest executable under
-# a ctest label (unit, consistency, validation, regression).
+# a ctest label (unit, consistency, validation).
 function(pendular_test name label)
   cmake_parse_arguments(T "" "PROCESSORS" "LIBS;SOURCES" ${ARGN})
   if(NOT T_PROCESSORS)
@@ -114,3 +114,6 @@ endif()
 add_test(NAME scenario_reference_up_to_date
          COMMAND sh -c "$<TARGET_FILE:pendular> reference run | diff -u ${PROJECT_SOURCE_DIR}/docs/scenario-run.md -")
 set_tests_properties(scenario_reference_up_to_date PROPERTIES LABELS unit)
+add_test(NAME model_reference_up_to_date
+         COMMAND sh -c "$<TARGET_FILE:pendular> reference model | diff -u ${PROJECT_SOURCE_DIR}/docs/model-scenario.md -")
+set_tests_properties(model_reference_up_to_date PROPERTIES LABELS unit)

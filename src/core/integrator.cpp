@@ -10,7 +10,7 @@ namespace pendular::core {
 namespace {
 inline double damped(double force, double v_mid, double damping) {
     // Branch-free: the sign of F v changes at random from sphere to sphere, so a branch here
-    // mispredicts about half the time (measured: 18 % of a step before, see bench/README.md).
+    // mispredicts about half the time (measured: 18 % of a step before).
     const double s = force * v_mid;
     const double sign = double(s > 0.0) - double(s < 0.0);
     return force * (1.0 - damping * sign);

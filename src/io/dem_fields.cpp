@@ -9,7 +9,7 @@ using T = FieldType;
 } // namespace
 
 // The single declaration of the DEM scenario: key, type, unit, default, min, max,
-// min exclusive, choices, doc. Defaults are the spec's (../spec/dem-experiment.md).
+// min exclusive, choices, doc. Defaults are the paper's values (docs/physics.md).
 const std::vector<FieldSpec>& dem_fields() {
     // clang-format off
     static const std::vector<FieldSpec> fields = {

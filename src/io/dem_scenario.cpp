@@ -14,6 +14,10 @@ DemConfig to_dem_config(const Parameters& p) {
     c.cloud.grading.d_max = p.real("sample.d_max");
     c.cloud.grading.table = p.table("sample.grading");
     c.cloud.grading.by_mass = p.string("sample.grading_basis") == "mass";
+    if (c.cloud.grading.by_mass && c.cloud.grading.table.empty())
+        throw InputError("sample.grading_basis",
+                         "\"mass\" applies to a grading table (sample.grading = [[d, F], ...]); "
+                         "the log-uniform grading is by number: allowed \"number\"");
     c.cloud.density = p.real("sample.density");
     c.cloud.seed = static_cast<std::uint64_t>(p.integer("sample.seed"));
     c.cloud.cloud_solid_fraction = p.real("sample.cloud_solid_fraction");

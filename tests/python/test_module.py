@@ -76,7 +76,7 @@ def test_bridge_solver_and_model():
     q = m["series"]["q"]
     # rows are every output_every-th increment; the peak is over all increments
     assert len(q) > 10 and q.max() <= m["summary"]["q_peak"] < 1.001 * q.max()
-    assert m["summary"]["q_peak"] == pytest.approx(51.6e3, rel=2e-3)  # README: wet default
+    assert m["summary"]["q_peak"] == pytest.approx(51.6e3, rel=2e-3)  # docs/model.md: wet default
 
 
 def test_toml_file_like_the_cli(tmp_path):

@@ -58,6 +58,10 @@ TEST(DemScenario, BadValuesNameKeyAndRange) {
     EXPECT_NE(error_of("sample.d_max=1e-5").find("sample.d_max"), std::string::npos);
     EXPECT_NE(error_of("contact.frictionangle=3").find("unknown key"), std::string::npos);
     EXPECT_NE(error_of("capillary.suction=-3").find("capillary.suction"), std::string::npos);
+    // A by-mass basis would do nothing to the log-uniform grading: refused, not ignored.
+    EXPECT_NE(error_of("sample.grading_basis=\"mass\"").find("sample.grading_basis"),
+              std::string::npos);
+    EXPECT_EQ(error_of("sample.grading_basis=\"number\""), "");
 }
 
 TEST(DemScenario, CliRejectsBadInputWithOneLine) {
