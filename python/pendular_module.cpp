@@ -166,6 +166,8 @@ PYBIND11_MODULE(pendular, m) {
             PyErr_SetString(PyExc_ValueError, e.what());
         } catch (const NumericalError& e) {
             PyErr_SetString(PyExc_ArithmeticError, e.what());
+        } catch (const OutputError& e) {
+            PyErr_SetString(PyExc_OSError, e.what());
         }
     });
 

@@ -2,6 +2,7 @@
 #include "commands.hpp"
 #include "core/error.hpp"
 
+#include <csignal>
 #include <fmt/format.h>
 #include <iostream>
 #include <utility>
@@ -27,6 +28,9 @@ int main(int argc, char** argv) {
     add(pendular::cli::register_model_calibrate(app));
     add(pendular::cli::register_model_compare(app));
 
+    // A write past the file size limit (ulimit -f) fails with EFBIG and is reported like a
+    // full disk, instead of SIGXFSZ killing the process in the middle of a write.
+    std::signal(SIGXFSZ, SIG_IGN);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -41,6 +45,9 @@ int main(int argc, char** argv) {
     } catch (const pendular::core::NumericalError& e) {
         std::cerr << "pendular: numerical failure: " << e.what() << "\n";
         return 3;
+    } catch (const pendular::core::OutputError& e) {
+        std::cerr << "pendular: error: " << e.what() << "\n";
+        return 4;
     } catch (const std::exception& e) {
         std::cerr << "pendular: error: " << e.what() << "\n";
         return 1;

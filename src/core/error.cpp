@@ -1,12 +1,31 @@
 #include "core/error.hpp"
 
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <fmt/format.h>
+#include <ostream>
 
 namespace pendular::core {
 
 InputError::InputError(std::string field, const std::string& message)
     : std::runtime_error(fmt::format("{}: {}", field, message)), field_(std::move(field)) {}
+
+OutputError::OutputError(std::string path, const std::string& reason)
+    : std::runtime_error(fmt::format("cannot write {}: {}", path, reason)), path_(std::move(path)),
+      reason_(reason) {}
+
+void require_written(std::ostream& out, const std::string& path) {
+    if (out) {
+        errno = 0;
+        out.flush();
+        if (out) return;
+    }
+    // Streams keep no error code: errno still holds that of the write that failed (a stream
+    // that went bad earlier stopped writing then, with no system call since).
+    const int e = errno;
+    throw OutputError(path, e != 0 ? std::strerror(e) : "write failed");
+}
 
 void require_in_range(const std::string& field, double value, double lo, double hi,
                       const std::string& unit) {

@@ -1,5 +1,6 @@
 #pragma once
 /// Error types. Every user-facing error names the object/field and the allowed range.
+#include <iosfwd>
 #include <stdexcept>
 #include <string>
 
@@ -23,6 +24,27 @@ class NumericalError : public std::runtime_error {
 public:
     using std::runtime_error::runtime_error;
 };
+
+/// A file that could not be written (disk full, file size limit, permissions): the message is
+/// one line, "cannot write PATH: REASON". Output folders are not user input, so a run that
+/// meets one stops with its own exit code, its last complete checkpoint intact.
+class OutputError : public std::runtime_error {
+public:
+    /// @param path   the file
+    /// @param reason the system's reason (strerror), e.g. "No space left on device"
+    OutputError(std::string path, const std::string& reason);
+    /// The file that could not be written.
+    const std::string& path() const { return path_; }
+    /// The system's reason.
+    const std::string& reason() const { return reason_; }
+
+private:
+    std::string path_, reason_;
+};
+
+/// Flushes `out` and throws OutputError for `path` unless every write to it succeeded; the
+/// reason is errno's text (that of the write that failed: ENOSPC, EFBIG, EIO...).
+void require_written(std::ostream& out, const std::string& path);
 
 /// Throws InputError unless lo <= value <= hi (and value is finite).
 void require_in_range(const std::string& field, double value, double lo, double hi,

@@ -25,8 +25,7 @@ void write_all(int fd, const char* p, std::size_t n, const std::string& path) {
         const ssize_t w = ::write(fd, p, n);
         if (w < 0) {
             if (errno == EINTR) continue;
-            throw InputError("output.checkpoint.every",
-                             fmt::format("cannot write {}: {}", path, std::strerror(errno)));
+            throw OutputError(path, std::strerror(errno));
         }
         p += w;
         n -= std::size_t(w);
@@ -43,22 +42,30 @@ void write_checkpoint_file(const std::filesystem::path& path, const std::vector<
     head.put<std::uint64_t>(payload.size());
     head.put(fnv1a64(payload.data(), payload.size()));
     const std::filesystem::path tmp = path.string() + ".tmp";
-    const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    if (fd < 0)
-        throw InputError("output.checkpoint.every",
-                         fmt::format("cannot create {}: {}", tmp.string(), std::strerror(errno)));
+    int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (fd < 0) throw OutputError(tmp.string(), std::strerror(errno));
     try {
         write_all(fd, head.buffer().data(), head.buffer().size(), tmp.string());
         write_all(fd, payload.data(), payload.size(), tmp.string());
-        if (::fsync(fd) != 0)
-            throw InputError("output.checkpoint.every",
-                             fmt::format("fsync {}: {}", tmp.string(), std::strerror(errno)));
+        if (::fsync(fd) != 0) throw OutputError(tmp.string(), std::strerror(errno));
+        const int closed = ::close(fd);
+        fd = -1;
+        if (closed != 0) throw OutputError(tmp.string(), std::strerror(errno));
     } catch (...) {
-        ::close(fd);
+        if (fd >= 0) ::close(fd);
+        // The incomplete file goes (it would hold the space of a full disk); the older
+        // checkpoints are untouched: nothing is pruned before a new one is complete.
+        std::error_code ignored;
+        std::filesystem::remove(tmp, ignored);
         throw;
     }
-    ::close(fd);
-    std::filesystem::rename(tmp, path);
+    std::error_code ec;
+    std::filesystem::rename(tmp, path, ec);
+    if (ec) {
+        std::error_code ignored;
+        std::filesystem::remove(tmp, ignored);
+        throw OutputError(path.string(), ec.message());
+    }
     // Make the rename itself durable.
     const int dir = ::open(path.parent_path().empty() ? "." : path.parent_path().c_str(),
                            O_RDONLY | O_DIRECTORY);

@@ -22,7 +22,9 @@ namespace pendular::io {
 /// overlap, one cache line per pair, and the bridges' force at contact).
 inline constexpr std::uint32_t checkpoint_format_version = 3;
 
-/// Writes `payload` to `path` atomically. Throws InputError on I/O failure.
+/// Writes `payload` to `path` atomically. Throws OutputError naming the file on I/O failure
+/// (disk full, file size limit), after removing the incomplete temporary file: `path` and
+/// every other checkpoint are then as they were.
 void write_checkpoint_file(const std::filesystem::path& path, const std::vector<char>& payload);
 
 /// Reads and verifies a checkpoint; returns the payload. Throws InputError ("--resume") with

@@ -2,6 +2,8 @@
 
 #include "core/error.hpp"
 
+#include <cerrno>
+#include <cstring>
 #include <fmt/format.h>
 #include <fstream>
 
@@ -10,7 +12,7 @@ using namespace pendular::core;
 
 void write_fabric_csv(const std::string& path, const FabricSnapshot& f, double eps_axial) {
     std::ofstream out(path);
-    if (!out) throw InputError("-o", "cannot write \"" + path + "\"");
+    if (!out) throw OutputError(path, std::strerror(errno));
     out << fmt::format("# fabric at eps_axial = {:.6g}; theta = angle of the normal from Y; "
                        "{} contacts, {} menisci\n",
                        eps_axial, f.contacts.total, f.menisci.total);
@@ -25,6 +27,7 @@ void write_fabric_csv(const std::string& path, const FabricSnapshot& f, double e
                            c.density[b], c.density_error[b], c.mean_fl[b], m.count[b], m.density[b],
                            m.density_error[b], m.mean_fl[b]);
     }
+    require_written(out, path);
 }
 
 } // namespace pendular::io

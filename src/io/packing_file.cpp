@@ -4,7 +4,9 @@
 #include "drivers/sample_generator.hpp"
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <fmt/format.h>
 #include <fstream>
 #include <sstream>
@@ -72,7 +74,7 @@ void read_packing(const std::string& path, double density, ParticleStore& p, Wal
 
 void write_packing(const std::string& path, const ParticleStore& p, const WallSet& walls) {
     std::ofstream out(path);
-    if (!out) throw InputError("output.packing_file", "cannot write \"" + path + "\"");
+    if (!out) throw OutputError(path, std::strerror(errno));
     out << "# pendular packing: x y z radius (m), one sphere per line\n";
     out << fmt::format("# box {:.17g} {:.17g} {:.17g} {:.17g} {:.17g} {:.17g}\n", walls.position[0],
                        walls.position[2], walls.position[4], walls.position[1], walls.position[3],
@@ -80,6 +82,7 @@ void write_packing(const std::string& path, const ParticleStore& p, const WallSe
     for (std::size_t i = 0; i < p.size(); ++i)
         out << fmt::format("{:.17g} {:.17g} {:.17g} {:.17g}\n", p.x[i][0], p.x[i][1], p.x[i][2],
                            p.radius[i]);
+    require_written(out, path);
 }
 
 } // namespace pendular::io

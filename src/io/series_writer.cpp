@@ -2,6 +2,8 @@
 
 #include "core/error.hpp"
 
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <fmt/format.h>
 
@@ -72,20 +74,21 @@ void truncate_series(const std::string& path, long rows) {
     const std::string tmp = path + ".tmp";
     {
         std::ofstream out(tmp, std::ios::trunc);
+        if (!out) throw OutputError(tmp, std::strerror(errno));
         out << kept;
-        if (!out) throw InputError("--resume", "cannot write " + tmp);
+        require_written(out, tmp);
     }
     std::filesystem::rename(tmp, path);
 }
 
 SeriesWriter::SeriesWriter(const std::string& path, bool append, long rows)
-    : out_(path, append ? std::ios::app : std::ios::trunc), rows_(append ? rows : 0) {
-    if (!out_) throw InputError("-o", "cannot write \"" + path + "\"");
+    : path_(path), out_(path, append ? std::ios::app : std::ios::trunc), rows_(append ? rows : 0) {
+    if (!out_) throw OutputError(path, std::strerror(errno));
     if (!append) {
         std::string header;
         for (const auto& c : series_columns()) header += (header.empty() ? "" : ",") + c;
         out_ << header << "\n";
-        out_.flush();
+        require_written(out_, path_);
     }
 }
 
@@ -110,7 +113,7 @@ void SeriesWriter::write(const Record& r) {
                         r.q, r.p);
     out_ << fmt::format("{:.6g},{:.6g},{:.6g},{:.6g}\n", r.additivity[0], r.additivity[1],
                         r.additivity[2], r.additivity_error);
-    out_.flush();
+    require_written(out_, path_); // a killed run keeps its rows; a full disk stops the run
     ++rows_;
 }
 

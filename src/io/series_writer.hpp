@@ -17,13 +17,15 @@ const std::vector<std::string>& series_columns();
 class SeriesWriter {
 public:
     /// Opens `path`; `append` continues an existing file of `rows` rows without a new header.
+    /// Throws OutputError when the file cannot be opened or its header written.
     explicit SeriesWriter(const std::string& path, bool append = false, long rows = 0);
-    /// Writes one row.
+    /// Writes one row; throws OutputError (naming the file) when it cannot be written.
     void write(const Record& r);
     /// Rows written to the file (header excluded), including those before an append.
     long rows() const { return rows_; }
 
 private:
+    std::string path_;
     std::ofstream out_;
     long rows_ = 0;
 };

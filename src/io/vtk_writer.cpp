@@ -2,6 +2,8 @@
 
 #include "core/error.hpp"
 
+#include <cerrno>
+#include <cstring>
 #include <fmt/format.h>
 #include <fstream>
 #include <type_traits>
@@ -19,7 +21,7 @@ std::string frame_name(const char* part, long step) {
 
 std::ofstream open_out(const std::filesystem::path& path) {
     std::ofstream out(path);
-    if (!out) throw InputError("output.vtk.every", "cannot write " + path.string());
+    if (!out) throw OutputError(path.string(), std::strerror(errno));
     return out;
 }
 
@@ -90,6 +92,7 @@ void write_spheres(const std::filesystem::path& path, const Simulation& sim) {
     o << "</PointData>\n";
     cells(o, "Verts", conn, off);
     tail(o);
+    require_written(o, path.string());
 }
 
 void write_interactions(const std::filesystem::path& path, const Simulation& sim) {
@@ -120,6 +123,7 @@ void write_interactions(const std::filesystem::path& path, const Simulation& sim
     o << "</CellData>\n";
     cells(o, "Lines", conn, off);
     tail(o);
+    require_written(o, path.string());
 }
 
 void write_walls(const std::filesystem::path& path, const Simulation& sim) {
@@ -151,6 +155,7 @@ void write_walls(const std::filesystem::path& path, const Simulation& sim) {
     o << "</CellData>\n";
     cells(o, "Polys", conn, off);
     tail(o);
+    require_written(o, path.string());
 }
 
 } // namespace
@@ -176,7 +181,8 @@ std::vector<std::filesystem::path> VtkWriter::collections() const {
 
 void VtkWriter::write_collections() const {
     for (const char* part : parts) {
-        auto o = open_out(outdir_ / (std::string(part) + ".pvd"));
+        const std::filesystem::path path = outdir_ / (std::string(part) + ".pvd");
+        auto o = open_out(path);
         o << "<?xml version=\"1.0\"?>\n"
           << "<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
           << "<Collection>\n";
@@ -184,6 +190,7 @@ void VtkWriter::write_collections() const {
             o << fmt::format("<DataSet timestep=\"{:.17g}\" group=\"\" part=\"0\" file=\"{}\"/>\n",
                              time, frame_name(part, step));
         o << "</Collection>\n</VTKFile>\n";
+        require_written(o, path.string());
     }
 }
 

@@ -6,8 +6,10 @@
 #include "io/packing_file.hpp"
 #include "io/run_state.hpp"
 
+#include <cerrno>
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <ctime>
 #include <fmt/format.h>
 #include <fstream>
@@ -45,10 +47,11 @@ DemRunner::DemRunner(const Parameters& params, std::filesystem::path outdir,
     setup(false);
     // A fresh run: checkpoints of an earlier run in OUTDIR must not be resumed into it.
     for (const auto& old : list_checkpoints(outdir_)) std::filesystem::remove(old);
-    std::ofstream resolved(outdir_ / "scenario.resolved.toml");
+    const std::string resolved_path = (outdir_ / "scenario.resolved.toml").string();
+    std::ofstream resolved(resolved_path);
+    if (!resolved) throw OutputError(resolved_path, std::strerror(errno));
     resolved << params_.to_toml();
-    if (!resolved)
-        throw InputError("-o", "cannot write " + (outdir_ / "scenario.resolved.toml").string());
+    require_written(resolved, resolved_path);
     message(fmt::format("pendular run: {} spheres, {} thread(s), output in {}",
                         sim_.particles.size(), threads_, outdir_.string()));
 }
@@ -125,15 +128,37 @@ std::string DemRunner::stage_name() const {
 
 RunEnd DemRunner::advance(std::size_t stage_count, long max_steps) {
     if (options_.threads > 0) omp_set_num_threads(options_.threads);
-    const RunEnd end = protocol_.advance(sim_, control_, cursor_, stage_count, max_steps);
-    sim_.update_diagnostics(); // callers (Python, analyses) read bridge volumes next
-    if (end == RunEnd::Stopped) {
-        const auto path = checkpoint();
-        message(fmt::format("stopped at step {}: checkpoint {} written; continue with "
-                            "`pendular run --resume {}`",
-                            sim_.step, path.string(), outdir_.string()));
+    try {
+        const RunEnd end = protocol_.advance(sim_, control_, cursor_, stage_count, max_steps);
+        sim_.update_diagnostics(); // callers (Python, analyses) read bridge volumes next
+        if (end == RunEnd::Stopped) {
+            const auto path = checkpoint();
+            message(fmt::format("stopped at step {}: checkpoint {} written; continue with "
+                                "`pendular run --resume {}`",
+                                sim_.step, path.string(), outdir_.string()));
+        }
+        return end;
+    } catch (const OutputError& e) {
+        throw stopped_by(e);
     }
-    return end;
+}
+
+OutputError DemRunner::stopped_by(const OutputError& e) {
+    if (progress_line_open_ && options_.progress) *options_.progress << "\n" << std::flush;
+    progress_line_open_ = false;
+    // One line: what failed, where the run stopped, how to go on. A failed checkpoint never
+    // replaced or pruned the older ones, so the last one written is complete.
+    OutputError out(
+        e.path(),
+        fmt::format("{}; the run stopped at step {}, {}", e.reason(), sim_.step,
+                    last_checkpoint_.empty()
+                        ? std::string("before its first checkpoint")
+                        : fmt::format("its last checkpoint {} is intact: `pendular run --resume "
+                                      "{}` continues from it once there is space",
+                                      last_checkpoint_.string(), outdir_.string())));
+    if (options_.log)
+        *options_.log << timestamp() << " error: " << out.what() << "\n" << std::flush;
+    return out;
 }
 
 RunEnd DemRunner::run() {
@@ -223,6 +248,14 @@ void DemRunner::load(const std::vector<char>& payload, const std::string& origin
 }
 
 nlohmann::json DemRunner::finish() {
+    try {
+        return finish_unguarded();
+    } catch (const OutputError& e) {
+        throw stopped_by(e);
+    }
+}
+
+nlohmann::json DemRunner::finish_unguarded() {
     sim_.update_diagnostics();
     if (vtk_ && (vtk_->frames().empty() || vtk_->frames().back().first != sim_.step))
         vtk_->write(sim_);

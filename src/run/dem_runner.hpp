@@ -3,6 +3,7 @@
 /// module. Owns the simulation, its protocol and every output of OUTDIR (series.csv,
 /// summary.json, scenario.resolved.toml, fabric/, ParaView files, checkpoints); runs stage by
 /// stage or N steps at a time; writes periodic checkpoints and resumes from them bit for bit.
+#include "core/error.hpp"
 #include "io/dem_scenario.hpp"
 #include "io/vtk_writer.hpp"
 #include "run/experiment.hpp"
@@ -45,7 +46,9 @@ public:
 
     /// Runs until the first `stage_count` stages are complete, `max_steps` steps were done
     /// (-1: no limit) or the stop flag is raised (a checkpoint is then written). The GIL-free
-    /// engine call of the Python module.
+    /// engine call of the Python module. An output that cannot be written (disk full, file
+    /// size limit) stops it with an OutputError naming the file, the step and the last
+    /// checkpoint, which is intact and resumable.
     RunEnd advance(std::size_t stage_count = SIZE_MAX, long max_steps = -1);
     /// Runs to the end and writes the summary (returns Stopped if interrupted).
     RunEnd run();
@@ -53,7 +56,8 @@ public:
     bool complete() const { return cursor_.stage >= protocol_.stages().size(); }
     /// Writes a checkpoint of the current state now; returns its path.
     std::filesystem::path checkpoint();
-    /// Writes summary.json (and a last ParaView frame); returns the summary.
+    /// Writes summary.json (and a last ParaView frame); returns the summary. OutputError as
+    /// advance().
     nlohmann::json finish();
 
     Simulation& simulation() { return sim_; }
@@ -80,6 +84,9 @@ private:
               ResumeTag);
     void setup(bool resume);
     void load(const std::vector<char>& payload, const std::string& origin);
+    /// `e` with the step and the last checkpoint to resume from added, also logged.
+    OutputError stopped_by(const OutputError& e);
+    nlohmann::json finish_unguarded();
 
     Parameters params_;
     DemConfig config_;

@@ -6,6 +6,8 @@
 #include "io/fabric_writer.hpp"
 
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
 #include <fmt/format.h>
 
 #include <fstream>
@@ -195,9 +197,11 @@ nlohmann::json RunRecorder::finish(const Simulation& sim, const RunStats& stats,
         j["q_final"] = last_->q;
     }
     j.update(extra);
-    std::ofstream out(outdir_ / "summary.json");
-    if (!out) throw InputError("-o", "cannot write summary.json in " + outdir_.string());
+    const std::string path = (outdir_ / "summary.json").string();
+    std::ofstream out(path);
+    if (!out) throw OutputError(path, std::strerror(errno));
     out << j.dump(2) << "\n";
+    require_written(out, path);
     return j;
 }
 

@@ -1,6 +1,7 @@
 """Checkpoint and restart through the CLI: a run killed with SIGKILL and resumed ends in the
 state of an uninterrupted run (same thread count), its series has no duplicated or missing
-rows; SIGINT stops after a checkpoint; a damaged checkpoint is refused with a clear message."""
+rows; SIGINT stops after a checkpoint; a damaged checkpoint is refused with a clear message;
+a write past the file size limit stops the run cleanly and resumably."""
 import json
 import shutil
 import signal
@@ -102,3 +103,31 @@ def test_damaged_or_foreign_checkpoint_is_refused(reference, tmp_path):
     r = cli("run", "--resume", out, "--quiet", "--no-figures")
     assert r.returncode == 2
     assert "format version 99" in r.stderr, r.stderr
+
+
+def test_file_size_limit_stops_cleanly_and_resume_goes_on(reference, tmp_path):
+    """A write past `ulimit -f` fails (pendular ignores SIGXFSZ, which would kill it): the
+    run stops with exit code 4 and one line naming the file, its last checkpoint intact, no
+    temporary file left; once the limit is lifted, --resume ends in the uninterrupted state.
+    The limit (120 KiB) passes the dry checkpoints (56-93 kB) and the series (112 kB at the
+    end of the run) but not the first wet one (177 kB, at step 34000: the bridges' state)."""
+    out = tmp_path / "limited"
+    cmd = [BINARY, "run", *COMMON, *set_args(SCENARIO), "-o", str(out)]
+    r = subprocess.run(["bash", "-c", 'ulimit -f 120 && exec "$@"', "bash", *cmd],
+                       capture_output=True, text=True)
+    assert r.returncode == 4, (r.returncode, r.stderr)
+    lines = r.stderr.strip().splitlines()
+    assert len(lines) == 1, r.stderr
+    failed = out / "checkpoint_000000034000.pndl.tmp"
+    last = out / "checkpoint_000000032000.pndl"
+    assert lines[0] == (
+        "pendular: error: cannot write %s: File too large; the run stopped at step 34000, its "
+        "last checkpoint %s is intact: `pendular run --resume %s` continues from it once there "
+        "is space" % (failed, last, out)), lines[0]
+    assert not list(out.glob("*.tmp")), "the incomplete checkpoint is removed"
+    assert sorted(out.glob("checkpoint_*.pndl"))[-1] == last
+    assert not (out / "summary.json").exists()
+    r = cli("run", "--resume", out, *COMMON)
+    assert r.returncode == 0, r.stderr
+    assert summary(out)["state_hash"] == summary(reference)["state_hash"]
+    assert (out / "series.csv").read_text() == (reference / "series.csv").read_text()
