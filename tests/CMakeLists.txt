@@ -28,6 +28,7 @@ endfunction()
 
 # ---- core / io ----
 pendular_test(test_parameters unit LIBS pendular_io SOURCES unit/test_parameters.cpp)
+pendular_test(test_packing_file unit LIBS pendular_io SOURCES unit/test_packing_file.cpp)
 pendular_test(test_thread_balance unit LIBS pendular_core SOURCES unit/test_thread_balance.cpp)
 pendular_test(test_spin_barrier unit PROCESSORS 2 LIBS pendular_core
               SOURCES unit/test_spin_barrier.cpp)

@@ -2,18 +2,60 @@
 
 #include "core/error.hpp"
 #include "drivers/sample_generator.hpp"
+#include "neighbor/cell_grid.hpp"
 
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <fmt/format.h>
 #include <fstream>
 #include <sstream>
+#include <vector>
 
 namespace pendular::io {
 using namespace pendular::core;
 using namespace pendular::drivers;
+using namespace pendular::neighbor;
+
+namespace {
+
+/// Largest overlap accepted between two spheres of a packing, as a fraction of the smaller
+/// radius. A sample prepared by radius growth overlaps by well under 1 %; at half the radius
+/// (or at coincident centres) the linear contact law ejects the spheres at a speed that
+/// ends the run with a non-finite position within tens of steps.
+constexpr double max_overlap_fraction = 0.5;
+
+/// Refuses the first pair (in file order) of spheres that coincide or overlap by more than
+/// max_overlap_fraction of the smaller radius; `line` holds each sphere's line number in the
+/// file. The touching pairs come from the cell grid (O(N) for a packing of similar spheres).
+void check_overlaps(const std::string& path, const ParticleStore& p, const std::vector<int>& line) {
+    const double r_max = *std::max_element(p.radius.begin(), p.radius.end());
+    CellGrid grid;
+    grid.build(p.x, 2.0 * r_max);
+    std::vector<std::uint32_t> pi, pj;
+    grid.pairs_within(p.x, p.radius, 0.0, pi, pj); // sorted by (i, j): file order
+    for (std::size_t k = 0; k < pi.size(); ++k) {
+        const std::uint32_t i = pi[k], j = pj[k];
+        const double d = (p.x[j] - p.x[i]).norm();
+        const double r_min = std::min(p.radius[i], p.radius[j]);
+        const double overlap = p.radius[i] + p.radius[j] - d;
+        if (d > 0.0 && overlap <= max_overlap_fraction * r_min) continue;
+        throw InputError(
+            "sample.packing_file",
+            d == 0.0 ? fmt::format("{}: the spheres of lines {} and {} have the same centre ({:g}, "
+                                   "{:g}, {:g}) m",
+                                   path, line[i], line[j], p.x[i][0], p.x[i][1], p.x[i][2])
+                     : fmt::format("{}: the spheres of lines {} and {} overlap by {:g} m, {:.3g} % "
+                                   "of the smaller radius (at most {:g} % allowed; a packing "
+                                   "prepared by radius growth overlaps by well under 1 %)",
+                                   path, line[i], line[j], overlap, 100.0 * overlap / r_min,
+                                   100.0 * max_overlap_fraction));
+    }
+}
+
+} // namespace
 
 void read_packing(const std::string& path, double density, ParticleStore& p, WallSet& walls) {
     std::ifstream in(path);
@@ -24,6 +66,7 @@ void read_packing(const std::string& path, double density, ParticleStore& p, Wal
     std::array<double, 6> box{};
     std::string line;
     int line_no = 0;
+    std::vector<int> sphere_line; // line number of each sphere in the file
     while (std::getline(in, line)) {
         ++line_no;
         const auto first = line.find_first_not_of(" \t\r");
@@ -47,6 +90,7 @@ void read_packing(const std::string& path, double density, ParticleStore& p, Wal
             throw InputError("sample.packing_file",
                              fmt::format("{}:{}: radius {:g} m must be > 0", path, line_no, r));
         p.add(Vec3(x, y, z), r);
+        sphere_line.push_back(line_no);
     }
     if (p.size() < 2)
         throw InputError("sample.packing_file", path + ": at least 2 spheres are needed");
@@ -68,6 +112,7 @@ void read_packing(const std::string& path, double density, ParticleStore& p, Wal
             throw InputError("sample.packing_file", path + ": the box has no volume");
     }
     walls.fix_all();
+    check_overlaps(path, p, sphere_line);
     double r_max = *std::max_element(p.radius.begin(), p.radius.end());
     sort_spatially(p, 2.0 * r_max);
 }

@@ -11,7 +11,8 @@ namespace pendular::io {
 using namespace pendular::core;
 
 /// Reads spheres (and the box, else the spheres' bounding box) from `path`. Errors name the
-/// file and line (malformed numbers, radius <= 0, fewer than 2 spheres).
+/// file and line (malformed numbers, radius <= 0, fewer than 2 spheres) or, for two spheres
+/// that coincide or overlap by more than half the smaller radius, both lines and the overlap.
 void read_packing(const std::string& path, double density, ParticleStore& p, WallSet& walls);
 
 /// Writes the spheres and the box to `path`.
