@@ -1,6 +1,8 @@
 #pragma once
 /// Internal helpers shared by the bridge tables (bridge_table.cpp, volume_bridge_table.cpp):
 /// 4-point Lagrange weights on a uniform grid, the cache-key hash, the cache files.
+#include "core/archive.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -8,6 +10,7 @@
 #include <filesystem>
 #include <fmt/format.h>
 #include <fstream>
+#include <iostream>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <system_error>
@@ -90,19 +93,27 @@ template <class Node> bool read_nodes(std::istream& in, std::vector<Node>& nodes
     return in.gcount() == bytes && in.peek() == std::char_traits<char>::eof();
 }
 
-/// What a table gives the cache: its description (the key and format version are added) and
-/// its nodes as raw bytes.
+/// What a table gives the cache: its description (the key, format version and checksum are
+/// added) and its nodes as raw bytes.
 struct CacheImage {
     nlohmann::json meta;
     const void* data;
     std::size_t bytes;
 };
 
+/// FNV-1a 64 of a table's node bytes as 16 hex digits: the checksum its description carries
+/// as "nodes_fnv1a64", so that a cache damaged without changing its size is detected.
+inline std::string nodes_checksum(const CacheImage& image) {
+    return fmt::format("{:016x}", core::fnv1a64(image.data, image.bytes));
+}
+
 /// The cache protocol both bridge tables share. The table for `key` lives in `cache_dir` as
-/// `<prefix>_<hash of key>.bin` (nodes) and `.json` (description, error bound). The cached
-/// table is used when its description carries the identical key and `read(table, meta, data)`
-/// accepts the rest; otherwise `build()` makes it and `describe(table)` gives what is written.
-/// `cache_file` (the table's member) is set to the file it came from or went to.
+/// `<prefix>_<hash of key>.bin` (nodes) and `.json` (description, error bound, checksum of
+/// the nodes). The cached table is used when its description carries the identical key,
+/// `read(table, meta, data)` accepts the rest and the nodes read match the checksum;
+/// otherwise `build()` makes it and `describe(table)` gives what is written. A checksum
+/// mismatch (a damaged cache) says so on stderr, once, before the rebuild. `cache_file` (the
+/// table's member) is set to the file it came from or went to.
 template <class Table, class Read, class Build, class Describe>
 Table load_or_build(Table cached, std::string Table::*cache_file, const std::string& key,
                     const std::string& cache_dir, const char* prefix, int format_version,
@@ -110,16 +121,23 @@ Table load_or_build(Table cached, std::string Table::*cache_file, const std::str
     const std::string stem =
         (std::filesystem::path(cache_dir) / fmt::format("{}_{:016x}", prefix, fnv1a(key))).string();
     const std::string bin = stem + ".bin", meta = stem + ".json";
+    bool damaged = false;
     if (read_table_cache(bin, meta, key, [&](const nlohmann::json& j, std::istream& data) {
-            return read(cached, j, data);
+            if (!read(cached, j, data)) return false;
+            damaged = j.at("nodes_fnv1a64").get<std::string>() != nodes_checksum(describe(cached));
+            return !damaged;
         })) {
         cached.*cache_file = bin;
         return cached;
     }
+    if (damaged)
+        std::cerr << "pendular: the bridge table cache " << bin
+                  << " does not match its checksum (damaged): rebuilding it\n";
     Table t = build();
     CacheImage image = describe(t);
     image.meta["key"] = key;
     image.meta["format_version"] = format_version;
+    image.meta["nodes_fnv1a64"] = nodes_checksum(image);
     if (write_table_cache(cache_dir, stem, bin, meta, image.data, image.bytes, image.meta))
         t.*cache_file = bin;
     return t;

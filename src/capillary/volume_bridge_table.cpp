@@ -19,7 +19,8 @@ namespace pendular::capillary {
 using namespace pendular::core;
 namespace {
 
-constexpr int table_format_version = 1;
+/// 2: the description carries the FNV-1a 64 checksum of the nodes ("nodes_fnv1a64").
+constexpr int table_format_version = 2;
 
 using detail::fnv1a;
 using detail::lagrange4;

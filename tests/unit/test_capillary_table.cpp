@@ -7,6 +7,7 @@
 #include "core/math.hpp"
 #include "core/rng.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -99,6 +100,62 @@ TEST(BridgeTable, CacheRoundTrip) {
     const auto j = nlohmann::json::parse(in);
     EXPECT_EQ(j.at("error_bound").at("force").get<double>(), a.error_bound().force);
     EXPECT_NE(BridgeTable::key(paper_spec(10)), BridgeTable::key(paper_spec(11)));
+    std::filesystem::remove_all(dir);
+}
+
+namespace {
+std::vector<char> file_bytes(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+} // namespace
+
+// A cache damaged without changing its size (one byte of the nodes flipped) fails the
+// checksum its description carries: the table is rebuilt, says so once on stderr, and the
+// rebuilt table and its cache file are those of the first build, byte for byte (the build is
+// deterministic). Oracle: the bytes written by the first, fresh build.
+TEST(BridgeTable, DamagedCacheFailsItsChecksumAndIsRebuilt) {
+    const std::string dir = temp_cache(); // this process's own folder
+    BridgeTableSpec spec = paper_spec(20);
+    spec.ratio_max = 1.5; // a small table: the test builds it twice
+    spec.suction_max = 2.5;
+    const BridgeTable a = BridgeTable::load_or_build(spec, dir);
+    ASSERT_FALSE(a.cache_file().empty());
+    const std::vector<char> fresh = file_bytes(a.cache_file());
+    std::string meta = a.cache_file();
+    meta.replace(meta.size() - 4, 4, ".json");
+    {
+        std::ifstream in(meta);
+        const auto j = nlohmann::json::parse(in);
+        EXPECT_EQ(j.at("format_version").get<int>(), 2);
+        EXPECT_EQ(j.at("nodes_fnv1a64").get<std::string>().size(), 16u);
+    }
+    std::vector<char> damaged = fresh;
+    damaged[damaged.size() / 2] ^= 0x10; // one bit of one node: same size, plausible value
+    std::ofstream(a.cache_file(), std::ios::binary)
+        .write(damaged.data(), std::streamsize(damaged.size()));
+
+    testing::internal::CaptureStderr();
+    const BridgeTable b = BridgeTable::load_or_build(spec, dir);
+    const std::string said = testing::internal::GetCapturedStderr();
+    EXPECT_GT(b.build_seconds(), 0.0) << "rebuilt, not read";
+    EXPECT_NE(said.find("checksum"), std::string::npos) << said;
+    EXPECT_NE(said.find(a.cache_file()), std::string::npos) << said;
+    EXPECT_EQ(std::count(said.begin(), said.end(), '\n'), 1) << said;
+    EXPECT_EQ(file_bytes(b.cache_file()), fresh) << "the cache is rewritten as built";
+    for (double ratio : {1.0, 1.23, 1.5})
+        for (double s : {1.72, 2.1, 2.5}) {
+            const BridgeCurve ca = a.curve(ratio, s), cb = b.curve(ratio, s);
+            EXPECT_EQ(ca.rupture_gap, cb.rupture_gap);
+            EXPECT_EQ(ca.force, cb.force);
+            EXPECT_EQ(ca.volume, cb.volume);
+        }
+
+    // Repaired: the next load reads it, silently.
+    testing::internal::CaptureStderr();
+    const BridgeTable c = BridgeTable::load_or_build(spec, dir);
+    EXPECT_EQ(testing::internal::GetCapturedStderr(), "");
+    EXPECT_EQ(c.build_seconds(), 0.0);
     std::filesystem::remove_all(dir);
 }
 

@@ -12,6 +12,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <unistd.h>
+#include <vector>
 
 using namespace pendular;
 using namespace pendular::core;
@@ -91,8 +93,9 @@ TEST(VolumeBridgeTable, InterpolationWithinMeasuredBound) {
 
 // The cache returns the identical table with its bound; a damaged cache is rebuilt, not read.
 TEST(VolumeBridgeTable, CacheRoundTripAndDamagedCache) {
-    const std::string dir =
-        (std::filesystem::temp_directory_path() / "pendular-test-volume-table-cache").string();
+    const std::string dir = (std::filesystem::temp_directory_path() /
+                             ("pendular-test-volume-table-cache-" + std::to_string(::getpid())))
+                                .string();
     std::filesystem::remove_all(dir);
     const VolumeBridgeTable a = VolumeBridgeTable::load_or_build(small_spec(), dir);
     ASSERT_FALSE(a.cache_file().empty());
@@ -109,6 +112,29 @@ TEST(VolumeBridgeTable, CacheRoundTripAndDamagedCache) {
     const VolumeBridgeTable c = VolumeBridgeTable::load_or_build(small_spec(), dir);
     EXPECT_GT(c.build_seconds(), 0.0); // rebuilt
     EXPECT_EQ(c.curve(1.2, 0.05).force, ca.force);
+    // One byte flipped, the size unchanged: the checksum in the description catches it.
+    std::vector<char> bytes;
+    {
+        std::ifstream in(c.cache_file(), std::ios::binary);
+        bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    }
+    const std::vector<char> fresh = bytes;
+    bytes[bytes.size() / 3] ^= 0x01;
+    std::ofstream(c.cache_file(), std::ios::binary)
+        .write(bytes.data(), std::streamsize(bytes.size()));
+    testing::internal::CaptureStderr();
+    const VolumeBridgeTable d = VolumeBridgeTable::load_or_build(small_spec(), dir);
+    const std::string said = testing::internal::GetCapturedStderr();
+    EXPECT_GT(d.build_seconds(), 0.0); // rebuilt
+    EXPECT_NE(said.find("checksum"), std::string::npos) << said;
+    EXPECT_EQ(d.curve(1.2, 0.05).force, ca.force);
+    {
+        std::ifstream in(d.cache_file(), std::ios::binary);
+        EXPECT_EQ(
+            std::vector<char>(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()),
+            fresh)
+            << "the cache is rewritten as built";
+    }
     std::filesystem::remove_all(dir);
 }
 
