@@ -46,6 +46,7 @@ pendular_test(test_threads consistency PROCESSORS 2 LIBS pendular_run
 pendular_test(test_dem_collision validation LIBS pendular_io
               SOURCES validation/test_dem_collision.cpp)
 pendular_test(test_fabric unit LIBS pendular_analysis SOURCES unit/test_fabric.cpp)
+pendular_test(test_meniscus_fusion unit LIBS pendular_io SOURCES unit/test_meniscus_fusion.cpp)
 pendular_test(test_capillary_dem validation LIBS pendular_run
               SOURCES validation/test_capillary_dem.cpp)
 pendular_test(test_quasi_static validation LIBS pendular_run SOURCES validation/test_quasi_static.cpp)

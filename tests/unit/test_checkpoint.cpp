@@ -7,9 +7,11 @@
 #include "io/run_state.hpp"
 #include "run/dem_runner.hpp"
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <gtest/gtest.h>
+#include <sstream>
 
 using namespace pendular;
 using namespace pendular::core;
@@ -106,9 +108,12 @@ TEST(Checkpoint, FileRoundTripAndRefusals) {
     EXPECT_FALSE(fs::exists(io::checkpoint_path(d, 7)));
 }
 
-TEST(Checkpoint, ResumeInProcessIsBitwiseExact) {
-    const fs::path d = fresh_dir("ckpt-resume");
-    run::DemRunner run(small_wet_run(1000000000), d);
+namespace {
+
+/// Runs `params` into the isotropic stage (bridges exist), checkpoints, goes on 3000 steps;
+/// resumes from the checkpoint, goes on 3000 steps, and requires the same state bit for bit.
+void expect_bitwise_resume(const fs::path& d, const io::Parameters& params) {
+    run::DemRunner run(params, d);
     // Into the wetting stage (bridges exist), checkpoint, then go on.
     while (run.stage_name() != "isotropic")
         ASSERT_NE(run.advance(run.cursor().stage + 1), RunEnd::Stopped);
@@ -130,6 +135,62 @@ TEST(Checkpoint, ResumeInProcessIsBitwiseExact) {
     EXPECT_EQ(state_hash(resumed->simulation()), hash);
     EXPECT_EQ(resumed->simulation().neighbors.rebuilds(), rebuilds);
     EXPECT_EQ(resumed->simulation().step, run.simulation().step);
+}
+
+} // namespace
+
+TEST(Checkpoint, ResumeInProcessIsBitwiseExact) {
+    expect_bitwise_resume(fresh_dir("ckpt-resume"), small_wet_run(1000000000));
+}
+
+// The exact (Laplace-Young) model reads its forces from a bridge table: the resumed run loads
+// the table the first run built and wrote to the cache (a folder of this test's own), and
+// must continue bit for bit.
+TEST(Checkpoint, ResumeWithTableBackedExactModelIsBitwiseExact) {
+    const fs::path cache = fresh_dir("ckpt-exact-cache");
+    ::setenv("PENDULAR_CACHE_DIR", cache.c_str(), 1);
+    io::Parameters p = small_wet_run(1000000000);
+    p.apply_set("capillary.model=\"exact\"");
+    expect_bitwise_resume(fresh_dir("ckpt-exact"), p);
+    bool cached = false;
+    for (const auto& e : fs::directory_iterator(cache))
+        cached = cached || e.path().extension() == ".bin";
+    EXPECT_TRUE(cached) << "the table went through the cache";
+    fs::remove_all(cache);
+}
+
+// A damaged newest checkpoint (bytes flipped in its payload): the resume says why it skips it
+// and continues from the older one, bit for bit as the uninterrupted run.
+TEST(Checkpoint, DamagedNewestFallsBackToTheOlderOne) {
+    const fs::path d = fresh_dir("ckpt-fallback");
+    run::DemRunner run(small_wet_run(1000000000), d); // checkpoints only where asked
+    run.advance(SIZE_MAX, 1500);
+    const fs::path older = run.checkpoint();
+    const long older_step = run.simulation().step;
+    run.advance(SIZE_MAX, 500);
+    const fs::path newest = run.checkpoint();
+    ASSERT_EQ(io::list_checkpoints(d), (std::vector<fs::path>{newest, older}));
+    run.advance(SIZE_MAX, 1000);
+    const auto hash = state_hash(run.simulation());
+
+    auto bytes = read_bytes(newest);
+    for (std::size_t k = bytes.size() / 2; k < bytes.size() / 2 + 8; ++k) bytes[k] ^= 0x5a;
+    write_bytes(newest, bytes);
+    std::ostringstream said;
+    run::DemRunnerOptions o;
+    o.progress = &said;
+    auto resumed = run::DemRunner::resume(d, o);
+    EXPECT_EQ(resumed->simulation().step, older_step);
+    EXPECT_EQ(resumed->last_checkpoint(), older);
+    const std::string msg = said.str();
+    EXPECT_NE(msg.find("skipped damaged checkpoints: --resume: " + newest.string() +
+                       " is damaged: checksum mismatch"),
+              std::string::npos)
+        << msg;
+    EXPECT_NE(msg.find("from " + older.string()), std::string::npos) << msg;
+    resumed->advance(SIZE_MAX, 1500);
+    EXPECT_EQ(resumed->simulation().step, run.simulation().step);
+    EXPECT_EQ(state_hash(resumed->simulation()), hash);
 }
 
 TEST(Checkpoint, NoCheckpointIsAClearError) {

@@ -4,6 +4,7 @@
 #include "analysis/record.hpp"
 #include "capillary/capillary_pass.hpp"
 #include "core/error.hpp"
+#include "core/rng.hpp"
 #include "drivers/equilibrium.hpp"
 #include "io/dem_scenario.hpp"
 #include "run/experiment.hpp"
@@ -153,4 +154,76 @@ TEST(CapillaryDem, SuctionOutsidePendularRangeIsRejected) {
     }
     c.suction = 1e4; // the paper's value is inside
     EXPECT_NO_THROW((void)build_protocol(c));
+}
+
+// Newton's third law for the capillary pass: in a random cluster of 20 bridged spheres, the
+// capillary forces are equal and opposite pair by pair, so the resultant of all sphere forces
+// and their total moment about the cluster's centre vanish to round-off, and no sphere gets a
+// torque (the forces are central). Checked with the spheres apart (capillary forces only) and
+// in contact (contact + capillary; a fresh contact has no shear spring, so no torque either).
+TEST(CapillaryDem, ClusterForcesAreEqualAndOpposite) {
+    Simulation sim = test::empty_simulation();
+    // Each sphere touches (1 nm overlap) a random earlier one and overlaps no other.
+    Rng rng(11);
+    sim.particles.add(Vec3(0, 0, 0), r1);
+    while (sim.particles.size() < 20) {
+        const std::size_t parent = std::size_t(rng.uniform(0, double(sim.particles.size())));
+        const double r = rng.uniform(r1, r2);
+        Vec3 u(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1));
+        if (u.norm() < 0.1 || u.norm() > 1) continue;
+        u.normalize();
+        const Vec3 x = sim.particles.x[parent] + (sim.particles.radius[parent] + r - 1e-9) * u;
+        bool free = true;
+        for (std::size_t m = 0; m < sim.particles.size(); ++m)
+            if (m != parent && (x - sim.particles.x[m]).norm() < sim.particles.radius[m] + r)
+                free = false;
+        if (free) sim.particles.add(x, r);
+    }
+    CapillaryPassSpec spec;
+    spec.mode = "suction";
+    spec.law = law_spec();
+    sim.extra_passes.push_back(make_capillary_pass(spec));
+    sim.dt = 1e-9;
+    sim.refresh_neighbors();
+    sim.compute_forces(); // bridges form at the contacts
+    Vec3 centre = Vec3::Zero();
+    for (const Vec3& x : sim.particles.x) centre += x / double(sim.particles.size());
+
+    const auto check = [&](const char* state) {
+        const auto& p = sim.particles;
+        const auto& t = sim.pairs;
+        long bridges = 0;
+        double scale = 0.0, moment_scale = 0.0; // sums of |pair force| and |x| |pair force|
+        for (std::size_t c = 0; c < t.size(); ++c) {
+            bridges += t.bridge[c];
+            const double f = t.f_cap[c] + t.contact_force(c).norm();
+            scale += f;
+            moment_scale += f * (p.x[t.i[c]] - centre).norm();
+        }
+        ASSERT_GE(bridges, 19) << state; // at least the 19 parent-child contacts
+        Vec3 resultant = Vec3::Zero(), moment = Vec3::Zero();
+        for (std::size_t s = 0; s < p.size(); ++s) {
+            resultant += p.f[s];
+            moment += (p.x[s] - centre).cross(p.f[s]) + p.torque[s];
+        }
+        // Each pair force enters two sphere sums with opposite signs; only the rounding of
+        // the sums remains: a few ulps of the sum of the pair forces (1e-14 relative).
+        EXPECT_LE(resultant.norm(), 1e-14 * scale) << state;
+        EXPECT_LE(moment.norm(), 1e-14 * moment_scale) << state;
+    };
+
+    check("in contact");
+    // Apart: every surface gap opens (positions scaled by 1 + 1e-3 about the centre: gaps of
+    // about 5e-8 m, well within the bridges' rupture distance, of order 1e-6 m).
+    for (Vec3& x : sim.particles.x) x = centre + (1.0 + 1e-3) * (x - centre);
+    sim.compute_forces();
+    long touching = 0;
+    for (std::size_t c = 0; c < sim.pairs.size(); ++c) touching += sim.pairs.gap[c] < 0.0;
+    ASSERT_EQ(touching, 0);
+    check("apart");
+    long bridged = 0;
+    for (auto b : sim.pairs.bridge) bridged += b;
+    EXPECT_GE(bridged, 19) << "no bridge broke";
+    for (std::size_t s = 0; s < sim.particles.size(); ++s)
+        EXPECT_EQ(sim.particles.torque[s].norm(), 0.0) << "central forces: no torque";
 }
