@@ -108,3 +108,61 @@ def test_ctrl_c_stops_after_a_checkpoint_and_resume_goes_on(tmp_path):
     resumed = pendular.Run.resume(str(out), threads=1)
     assert resumed.step == stopped_at
     assert resumed.run()["steps"] > stopped_at
+
+
+def test_bad_keys_and_types_raise_value_error_naming_the_key(tmp_path):
+    with pytest.raises(ValueError, match="sample.spherez"):
+        pendular.scenario(sample__spherez=3)
+    with pytest.raises(ValueError, match="sample.spherez"):
+        pendular.Run(str(tmp_path / "r"), **{"sample.spherez": 3})
+    with pytest.raises(ValueError, match="sample.spheres"):
+        pendular.scenario(sample__spheres="many")  # a string for an integer
+    with pytest.raises(ValueError, match="sample.spheres"):
+        pendular.scenario(sample__spheres=2.5)  # a fraction for an integer
+    with pytest.raises(ValueError, match="cannot convert a dict"):
+        pendular.scenario(sample__spheres={"n": 3})
+    with pytest.raises(ValueError, match="cannot convert a NoneType"):
+        pendular.scenario(capillary__model=None)
+    assert not (tmp_path / "r").exists() or not list((tmp_path / "r").iterdir())
+
+
+def test_resume_of_an_empty_or_missing_folder_is_a_clear_error(tmp_path):
+    (tmp_path / "empty").mkdir()
+    with pytest.raises(ValueError, match="no checkpoint"):
+        pendular.Run.resume(str(tmp_path / "empty"))
+    with pytest.raises(ValueError, match="no checkpoint"):
+        pendular.Run.resume(str(tmp_path / "missing"))
+
+
+def test_views_after_a_reallocation(tmp_path):
+    """Particle arrays keep their buffer (N is fixed): a view taken before a run call shows
+    the new values after it. The pair arrays grow while the spheres grow (rebuilds
+    reallocate them): views taken again after the call have the new length and agree with
+    each other and with the computed copies."""
+    run = pendular.Run(str(tmp_path / "views"), threads=1, **small())
+    x = run.positions
+    pairs_before = len(run.pair_i)
+    run.run_stage()  # growth: the contact network forms
+    assert np.shares_memory(x, run.positions)
+    np.testing.assert_array_equal(x, run.positions)
+    n = len(run.pair_i)
+    assert n != pairs_before, "the growth stage must change the pair count"
+    for view in (run.pair_j, run.gaps, run.capillary_forces, run.bridge_volumes, run.bridges):
+        assert view.shape == (n,)
+    assert run.normals.shape == (n, 3) and run.contact_forces.shape == (n, 3)
+    # Geometry of the last force computation: gap = |branch| - r_i - r_j, normal = branch /
+    # |branch| (the same numbers, rounded differently: 1e-9 of a radius).
+    b = run.branches
+    r = run.radii
+    gap = np.linalg.norm(b, axis=1) - r[run.pair_i] - r[run.pair_j]
+    np.testing.assert_allclose(run.gaps, gap, rtol=0, atol=1e-9 * r.mean())
+    np.testing.assert_allclose(run.normals, b / np.linalg.norm(b, axis=1)[:, None], atol=1e-12)
+
+
+def test_unwritable_output_raises_os_error_naming_the_file(tmp_path):
+    out = tmp_path / "full"
+    run = pendular.Run(str(out), threads=1, **small(**{"output.vtk.every": 100}))
+    frame = out / "vtk" / "spheres_0000000100.vtp"
+    frame.symlink_to("/dev/full")  # every write to it fails: No space left on device
+    with pytest.raises(OSError, match="cannot write %s: No space left on device" % frame):
+        run.run_steps(200)
