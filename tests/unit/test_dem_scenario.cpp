@@ -2,9 +2,9 @@
 // CLI exits non-zero with a one-line message.
 #include "core/error.hpp"
 #include "io/dem_scenario.hpp"
+#include "support/cli.hpp"
 
-#include <array>
-#include <cstdio>
+#include <algorithm>
 #include <gtest/gtest.h>
 
 using namespace pendular;
@@ -23,13 +23,12 @@ std::string error_of(const std::string& assignment) {
     return "";
 }
 std::pair<int, std::string> run_cli(const std::string& args) {
-    std::string cmd = std::string(PENDULAR_BINARY) + " " + args + " 2>&1";
-    FILE* pipe = popen(cmd.c_str(), "r");
-    std::string out;
-    std::array<char, 512> buf{};
-    while (fgets(buf.data(), buf.size(), pipe)) out += buf.data();
-    const int status = pclose(pipe);
-    return {WEXITSTATUS(status), out};
+    const test::CliResult r = test::run_cli(args);
+    return {r.status, r.out};
+}
+/// True when `out` is exactly one line: one newline, at its end.
+bool one_line(const std::string& out) {
+    return !out.empty() && out.back() == '\n' && std::count(out.begin(), out.end(), '\n') == 1;
 }
 } // namespace
 
@@ -67,10 +66,14 @@ TEST(DemScenario, BadValuesNameKeyAndRange) {
 TEST(DemScenario, CliRejectsBadInputWithOneLine) {
     auto [rc, out] = run_cli("run --quiet --set contact.damping=1.5 -o /tmp/pendular-test-bad");
     EXPECT_EQ(rc, 2);
+    EXPECT_TRUE(one_line(out)) << out;
+    EXPECT_EQ(out.rfind("pendular: error: ", 0), 0u) << out;
     EXPECT_NE(out.find("contact.damping"), std::string::npos) << out;
     EXPECT_NE(out.find("[0, 0.99]"), std::string::npos) << out;
     auto [rc2, out2] = run_cli("run /nonexistent/scenario.toml --quiet");
     EXPECT_EQ(rc2, 2);
+    EXPECT_TRUE(one_line(out2)) << out2;
+    EXPECT_EQ(out2.rfind("pendular: error: ", 0), 0u) << out2;
     EXPECT_NE(out2.find("cannot open"), std::string::npos) << out2;
 }
 

@@ -1,6 +1,7 @@
 // The model CLI end to end on a fake DEM output folder (made from the model itself in the DEM's
 // format): model, model-compare (report + figures), model-calibrate (scenario), bad input.
-#include <cstdlib>
+#include "support/cli.hpp"
+
 #include <filesystem>
 #include <fstream>
 #include <gtest/gtest.h>
@@ -10,8 +11,9 @@
 namespace fs = std::filesystem;
 
 namespace {
+/// Exact exit status (a child killed by signal n gives 128 + n, never 0).
 int sh(const std::string& cmd) {
-    return WEXITSTATUS(std::system(cmd.c_str()));
+    return pendular::test::run_system(cmd);
 }
 std::string slurp(const fs::path& p) {
     std::ifstream f(p);
