@@ -62,7 +62,8 @@ pendular_test(test_capillary_volume_table unit LIBS pendular_capillary nlohmann_
               SOURCES unit/test_capillary_volume_table.cpp)
 pendular_test(test_capillary_table_threads consistency PROCESSORS 2 LIBS pendular_capillary OpenMP::OpenMP_CXX
               SOURCES unit/test_capillary_table_threads.cpp)
-pendular_test(test_bridge_cli unit LIBS nlohmann_json::nlohmann_json SOURCES unit/test_bridge_cli.cpp)
+pendular_test(test_bridge_cli unit LIBS pendular_capillary nlohmann_json::nlohmann_json
+              SOURCES unit/test_bridge_cli.cpp)
 add_dependencies(test_bridge_cli pendular)
 pendular_test(test_bridge_limits validation LIBS pendular_capillary
               SOURCES validation/test_bridge_limits.cpp)

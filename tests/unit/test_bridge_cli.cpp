@@ -1,10 +1,17 @@
-// `pendular bridge` / `bridge-curve`: the stable JSON names, exit codes and error messages.
+// `pendular bridge` / `bridge-curve`: the stable JSON names, the printed values against a
+// direct library solve, exit codes and error messages.
+#include "capillary/bridge_model_registry.hpp"
+#include "support/cli.hpp"
+
 #include <array>
-#include <cstdio>
+#include <csignal>
 #include <filesystem>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 #include <string>
+
+using namespace pendular;
+using namespace pendular::capillary;
 
 namespace {
 struct Result {
@@ -12,15 +19,30 @@ struct Result {
     std::string out;
 };
 Result run(const std::string& args) {
-    const std::string cmd = std::string(PENDULAR_BINARY) + " " + args + " 2>&1";
-    FILE* p = popen(cmd.c_str(), "r");
-    std::string out;
-    std::array<char, 4096> buf{};
-    while (std::fgets(buf.data(), buf.size(), p)) out += buf.data();
-    const int status = pclose(p);
-    return {WEXITSTATUS(status), out};
+    const test::CliResult r = test::run_cli(args);
+    return {r.status, r.out};
+}
+
+/// The same query as the CLI's defaults (gamma 0.073 N/m, theta 0), solved by the library.
+BridgeState direct(const std::string& model, double r1, double r2, double gap, double suction,
+                   double volume = 0) {
+    BridgeQuery q;
+    q.r1 = r1;
+    q.r2 = r2;
+    q.gap = gap;
+    q.suction = suction;
+    q.volume = volume;
+    return solve_bridge(model, q);
 }
 } // namespace
+
+// The status helper: a child killed by a signal is neither success nor a usage error; a
+// shell reports it as 128 + n (plain WEXITSTATUS read 0, i.e. success, for it).
+TEST(BridgeCli, ExitStatusOfAKilledChildIsNotSuccess) {
+    EXPECT_EQ(test::run_shell("kill -KILL $$").status, 128 + SIGKILL);
+    EXPECT_EQ(test::run_system("kill -SEGV $$"), 128 + SIGSEGV);
+    EXPECT_EQ(test::run_shell("exit 3").status, 3);
+}
 
 TEST(BridgeCli, PrintsOneJsonObjectWithTheStableNames) {
     const Result r = run("bridge --r1 2e-5 --r2 3e-5 --gap 1e-6 --suction 1e4");
@@ -32,6 +54,17 @@ TEST(BridgeCli, PrintsOneJsonObjectWithTheStableNames) {
     EXPECT_TRUE(j["exists"].get<bool>());
     EXPECT_GT(j["force"].get<double>(), 0);
     EXPECT_GT(j["filling_angle_1"].get<double>(), j["filling_angle_2"].get<double>());
+    // The printed values are the library's: JSON prints doubles with round-trip precision and
+    // the CLI calls the same deterministic solve, so they are equal to the last bit.
+    const BridgeState s = direct("exact", 2e-5, 3e-5, 1e-6, 1e4);
+    ASSERT_TRUE(s.exists);
+    EXPECT_EQ(j["force"].get<double>(), s.force);
+    EXPECT_EQ(j["volume"].get<double>(), s.volume);
+    EXPECT_EQ(j["rupture_distance"].get<double>(), s.rupture_distance);
+    EXPECT_EQ(j["filling_angle_1"].get<double>(), s.filling_angle_1);
+    EXPECT_EQ(j["filling_angle_2"].get<double>(), s.filling_angle_2);
+    EXPECT_EQ(j["neck_radius"].get<double>(), s.neck_radius);
+    EXPECT_EQ(j["suction"].get<double>(), 1e4);
 }
 
 TEST(BridgeCli, PastRuptureGivesExistsFalseWithRuptureDistance) {
@@ -40,6 +73,10 @@ TEST(BridgeCli, PastRuptureGivesExistsFalseWithRuptureDistance) {
     const auto j = nlohmann::json::parse(r.out);
     EXPECT_FALSE(j["exists"].get<bool>());
     EXPECT_GT(j["rupture_distance"].get<double>(), 0);
+    const BridgeState s = direct("toroidal", 2e-5, 2e-5, 1e-5, 1e4);
+    EXPECT_FALSE(s.exists);
+    EXPECT_EQ(j["rupture_distance"].get<double>(), s.rupture_distance); // round-trip print
+    EXPECT_LT(s.rupture_distance, 1e-5);                                // the gap is past it
 }
 
 TEST(BridgeCli, VolumeControlledReportsSuction) {
@@ -47,6 +84,15 @@ TEST(BridgeCli, VolumeControlledReportsSuction) {
     ASSERT_EQ(r.rc, 0) << r.out;
     const auto j = nlohmann::json::parse(r.out);
     EXPECT_GT(j["suction"].get<double>(), 0);
+    // The bridge's suction, force and constant volume are the library's volume-controlled
+    // solve, to the last bit (round-trip print, same deterministic solve).
+    const BridgeState s = direct("exact", 2e-5, 2e-5, 5e-7, 0, 8e-16);
+    ASSERT_TRUE(s.exists);
+    EXPECT_EQ(j["suction"].get<double>(), s.suction);
+    EXPECT_EQ(j["force"].get<double>(), s.force);
+    EXPECT_EQ(j["volume"].get<double>(), s.volume);
+    EXPECT_EQ(j["rupture_distance"].get<double>(), s.rupture_distance);
+    EXPECT_NEAR(s.volume, 8e-16, 1e-12 * 8e-16); // the volume asked for
 }
 
 TEST(BridgeCli, BadInputExitsTwoNamingTheFlag) {
