@@ -8,8 +8,9 @@ function(pendular_test name label)
   if(NOT T_PROCESSORS)
     set(T_PROCESSORS 1)
   endif()
-  add_executable(${name} ${T_SOURCES})
-  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main)
+  # support/test_main.cpp: GoogleTest's main plus a table cache of the test's own.
+  add_executable(${name} ${T_SOURCES} support/test_main.cpp)
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE PENDULAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                              PENDULAR_BINARY="$<TARGET_FILE:pendular>")

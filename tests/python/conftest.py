@@ -33,6 +33,13 @@ def cli(*args, **kw):
     return subprocess.run([BINARY, *map(str, args)], capture_output=True, text=True, **kw)
 
 
+@pytest.fixture(autouse=True)
+def own_table_cache(tmp_path_factory, monkeypatch):
+    """Each test gets an empty bridge-table cache of its own (the module and the CLI children
+    read PENDULAR_CACHE_DIR): nothing depends on tables in $HOME or left by another test."""
+    monkeypatch.setenv("PENDULAR_CACHE_DIR", str(tmp_path_factory.mktemp("table-cache")))
+
+
 @pytest.fixture
 def binary():
     return BINARY

@@ -6,13 +6,13 @@
 #include "core/error.hpp"
 #include "core/math.hpp"
 #include "core/rng.hpp"
+#include "support/cache_dir.hpp"
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
-#include <unistd.h>
 
 using namespace pendular;
 using namespace pendular::core;
@@ -22,11 +22,9 @@ namespace {
 double rel(double a, double b) {
     return std::fabs(a / b - 1);
 }
+// The test's own cache folder (support/test_main.cpp).
 std::string temp_cache() {
-    const auto d = std::filesystem::temp_directory_path() /
-                   ("pendular-test-cache-" + std::to_string(::getpid()));
-    std::filesystem::create_directories(d);
-    return d.string();
+    return test::cache_dir("suction-table");
 }
 // The paper's sample: radii 12.5-40 um, du = 10 kPa, gamma = 0.073 N/m.
 BridgeTableSpec paper_spec(double theta_deg) {

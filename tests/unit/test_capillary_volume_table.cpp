@@ -3,6 +3,7 @@
 #include "capillary/bridge_law.hpp"
 #include "capillary/volume_bridge_table.hpp"
 #include "core/error.hpp"
+#include "support/cache_dir.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -23,10 +24,10 @@ double rel(double a, double b) {
     return std::fabs(a / b - 1.0);
 }
 
-// One cache folder for this file's laws: the test that runs first builds the table, the other
-// loads it (ctest runs every test in its own process).
+// The test's own cache folder (support/test_main.cpp): each test builds the tables it uses
+// and loads only what it wrote itself.
 std::string temp_cache() {
-    return (std::filesystem::temp_directory_path() / "pendular-test-volume-law-cache").string();
+    return test::cache_dir("volume-law");
 }
 
 // A small table (ratios 1-1.3, V/R1^3 0.03-0.1, coarse steps so that it builds in about a
@@ -91,8 +92,7 @@ TEST(VolumeBridgeTable, InterpolationWithinMeasuredBound) {
 
 // The cache returns the identical table with its bound; a damaged cache is rebuilt, not read.
 TEST(VolumeBridgeTable, CacheRoundTripAndDamagedCache) {
-    const std::string dir =
-        (std::filesystem::temp_directory_path() / "pendular-test-volume-table-cache").string();
+    const std::string dir = test::cache_dir("volume-table");
     std::filesystem::remove_all(dir);
     const VolumeBridgeTable a = VolumeBridgeTable::load_or_build(small_spec(), dir);
     ASSERT_FALSE(a.cache_file().empty());
