@@ -110,6 +110,9 @@ if(CLANG_FORMAT)
            COMMAND ${CMAKE_COMMAND} -DCLANG_FORMAT=${CLANG_FORMAT} -DROOT=${PROJECT_SOURCE_DIR}
                    -P ${PROJECT_SOURCE_DIR}/cmake/check_format.cmake)
   set_tests_properties(format PROPERTIES LABELS format)
+else()
+  message(WARNING "clang-format not found: the format test is not registered (formatting is "
+                 "not checked)")
 endif()
 
 # ---- docs: the generated scenario reference is up to date ----

@@ -80,6 +80,11 @@ TEST(SimdRows, EightLanesStoredAsEightVectorsAndNothingElse) {
     for (int k = 0; k < 8; ++k)
         for (int a = 0; a < 3; ++a) EXPECT_EQ(out[1 + 3 * k + a], cols[a][k]) << k << " " << a;
 }
+#else
+TEST(SimdRows, EightLanesStoredAsEightVectorsAndNothingElse) {
+    GTEST_SKIP() << "this build's target has no AVX-512 (__AVX512F__): the eight-lane stores "
+                    "are not compiled";
+}
 #endif
 
 TEST(LaneMask, MasksAndListsEqualTheScalarTests) {

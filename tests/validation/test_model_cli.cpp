@@ -80,7 +80,8 @@ TEST(ModelCli, ModelCompareAndCalibrateOnFakeDemOutput) {
     EXPECT_NE(report.find("dem_dry"), std::string::npos);
     EXPECT_NE(report.find("RMS"), std::string::npos);
     EXPECT_TRUE(fs::exists(tmp / "cmp" / "runs" / "dem_wet_model.csv"));
-    if (sh("/usr/bin/python3 -c 'import matplotlib' 2>/dev/null") == 0) {
+    const bool figures = sh("/usr/bin/python3 -c 'import matplotlib' 2>/dev/null") == 0;
+    if (figures) {
         for (const char* f :
              {"fig11_dry.png", "fig12_saturation.png", "fig13_wet.png", "fig14_capillary.png"})
             EXPECT_TRUE(fs::exists(tmp / "cmp" / "figures" / f)) << f;
@@ -97,6 +98,8 @@ TEST(ModelCli, ModelCompareAndCalibrateOnFakeDemOutput) {
                  (tmp / "cal" / "calibrated.toml").string() + " -o " + (tmp / "m_cal").string()),
               0);
     fs::remove_all(tmp);
+    // Reported as skipped (after every other check has run) rather than passing silently.
+    if (!figures) GTEST_SKIP() << "the figures were not checked: matplotlib is not importable";
 }
 
 TEST(ModelCli, BadValueExitsTwoNamingTheKey) {
