@@ -93,18 +93,49 @@ def test_toml_file_like_the_cli(tmp_path):
     assert str(e.value) == r.stderr.strip().removeprefix("pendular: error: ")
 
 
+def uninterrupted(tmp_path):
+    """The small run from start to end in one go: the reference of the resume tests."""
+    ref = pendular.Run(str(tmp_path / "reference"), threads=1, **small())
+    return ref, ref.run()
+
+
+def test_resume_from_a_checkpoint_at_a_given_step_is_bitwise_exact(tmp_path):
+    # Stop by steps (deterministic), checkpoint, resume in a new Run: the end state must be the
+    # uninterrupted run's bit for bit (state_hash covers every array; positions compared too).
+    ref, ref_summary = uninterrupted(tmp_path)
+    out = tmp_path / "stopped"
+    run = pendular.Run(str(out), threads=1, **small())
+    assert run.run_steps(1500) == pendular.RunEnd.steps
+    assert run.step == 1500
+    run.checkpoint()
+    del run
+    resumed = pendular.Run.resume(str(out), threads=1)
+    assert resumed.step == 1500
+    summary = resumed.run()
+    assert summary["steps"] == ref_summary["steps"]
+    assert summary["state_hash"] == ref_summary["state_hash"]
+    assert np.array_equal(resumed.positions, ref.positions)
+    assert np.array_equal(resumed.velocities, ref.velocities)
+
+
 def test_ctrl_c_stops_after_a_checkpoint_and_resume_goes_on(tmp_path):
     import os
     import signal
     import threading
 
+    ref, ref_summary = uninterrupted(tmp_path)
     out = tmp_path / "interrupted"
     run = pendular.Run(str(out), threads=1, **small())
     threading.Timer(0.3, lambda: os.kill(os.getpid(), signal.SIGINT)).start()
     with pytest.raises(KeyboardInterrupt, match="resume"):
         run.run()
     stopped_at = run.step
+    assert 0 < stopped_at < ref_summary["steps"]
     assert list(out.glob("checkpoint_*.pndl"))
     resumed = pendular.Run.resume(str(out), threads=1)
     assert resumed.step == stopped_at
-    assert resumed.run()["steps"] > stopped_at
+    # Wherever the timer stopped it, the resumed run ends in the uninterrupted run's state.
+    summary = resumed.run()
+    assert summary["steps"] == ref_summary["steps"]
+    assert summary["state_hash"] == ref_summary["state_hash"]
+    assert np.array_equal(resumed.positions, ref.positions)
