@@ -8,12 +8,24 @@
 #include "support/model_fixtures.hpp"
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
 #include <gtest/gtest.h>
 #include <random>
 
 using namespace pendular;
 using namespace pendular::model;
+
+namespace {
+/// Triaxial rows a run writes at least: one every output_every increments (plus the first).
+long triaxial_rows(const TestResult& r) {
+    return std::count_if(r.rows.begin(), r.rows.end(),
+                         [](const SeriesRow& row) { return row.stage == "triaxial"; });
+}
+long expected_triaxial_rows(const ModelConfig& cfg) {
+    return static_cast<long>(cfg.final_axial_strain / cfg.strain_increment) / cfg.output_every;
+}
+} // namespace
 
 TEST(ModelHomogenisation, StaticHypothesisForcesReproduceTheStressExactly) {
     // (N/V) sum_a w_a f^a (x) l^a = sigma for f^a = sigma A^-1 l^a, any fabric (paper eq. 38).
@@ -77,6 +89,8 @@ TEST(ModelLoadingPath, WaterContentControlKeepsSrTimesEConstant) {
     cfg.final_axial_strain = 0.06;
     cfg.output_every = 5;
     const TestResult r = run_test(cfg);
+    // the loops below check every row: there must be the rows of the whole path
+    ASSERT_GE(triaxial_rows(r), expected_triaxial_rows(cfg));
     const double se0 = r.rows.front().saturation * r.rows.front().void_ratio;
     double sr_min = 1, sr_max = 0;
     for (const auto& row : r.rows) {
@@ -86,8 +100,9 @@ TEST(ModelLoadingPath, WaterContentControlKeepsSrTimesEConstant) {
     }
     EXPECT_GT(sr_max - sr_min, 1e-3); // Sr does change (dilatancy)
     cfg.water_control = WaterControl::ConstantSr;
-    for (const auto& row : run_test(cfg).rows)
-        EXPECT_DOUBLE_EQ(row.saturation, cfg.saturation_initial);
+    const TestResult constant = run_test(cfg);
+    ASSERT_GE(triaxial_rows(constant), expected_triaxial_rows(cfg));
+    for (const auto& row : constant.rows) EXPECT_DOUBLE_EQ(row.saturation, cfg.saturation_initial);
 }
 
 TEST(ModelLoadingPath, TriaxialKeepsLateralStressAndShearFree) {
@@ -112,6 +127,7 @@ TEST(ModelLoadingPath, DrySampleHasNoCapillaryStress) {
     cfg.wet = false;
     cfg.final_axial_strain = 0.02;
     const TestResult r = run_test(cfg);
+    ASSERT_GE(triaxial_rows(r), expected_triaxial_rows(cfg));
     for (const auto& row : r.rows) {
         EXPECT_DOUBLE_EQ(row.cap_s1, 0.0);
         EXPECT_DOUBLE_EQ(row.sigma_star_1, row.sigma_1);
