@@ -94,6 +94,85 @@ TEST(ContactPass, ShearSpringObjectivityUnderRigidRotation) {
     EXPECT_NEAR(got.dot(sim.pairs.normal[0]), 0.0, 1e-12 * s0.norm());
 }
 
+// A loaded pair rotated rigidly about an axis with a component along the contact normal: the
+// spring must turn with the rigid rotation, tilt and twist alike (contact_pass.hpp turns it by
+// the tilt of the normal, then by the mean spin about the normal). Sphere 1 sits on +x, so the
+// normal is x; the axis (1, 0, 1)/sqrt(2) tilts the normal (its z part) and spins the contact
+// about it (its x part). Returns the spring after a rotation by `angle` in `steps` equal steps,
+// and (in `expected`) the spring rotated exactly (Rodrigues' formula: Eigen's AngleAxis).
+namespace {
+Vec3 rigidly_rotated_spring(double angle, int steps, Vec3& expected, Vec3& normal) {
+    ContactParams p = io::default_dem_config().contact;
+    p.friction_angle = 89.0; // never slides here
+    auto sim = test::empty_simulation(p);
+    const double r = 2e-5, overlap = 2e-8;
+    sim.particles.add(Vec3(0, 0, 0), r);
+    sim.particles.add(Vec3(2 * r - overlap, 0, 0), r);
+    sim.dt = 1e-9;
+    sim.refresh_neighbors();
+    // Load the spring: sphere 1 slides along +y and +z, so that the spring has a part along
+    // the axis's tangential direction (z) and one across it (y).
+    sim.particles.v[1] = Vec3(0, 1e-3, 0.5e-3);
+    for (int s = 0; s < 10; ++s) {
+        sim.compute_forces();
+        sim.particles.x[1] += sim.dt * sim.particles.v[1];
+    }
+    sim.particles.v[1].setZero();
+    sim.compute_forces();
+    const Vec3 s0 = sim.pairs.shear[0];
+    const Vec3 axis = Vec3(1, 0, 1).normalized();
+    const double omega = angle / (steps * sim.dt); // rad/s
+    const Eigen::AngleAxisd step_rotation(omega * sim.dt, axis);
+    for (int s = 0; s < steps; ++s) {
+        for (int i = 0; i < 2; ++i) {
+            sim.particles.w[i] = omega * axis;
+            sim.particles.v[i] = (omega * axis).cross(sim.particles.x[i]);
+        }
+        sim.compute_forces(); // the spin part of this step's rotation
+        for (int i = 0; i < 2; ++i) sim.particles.x[i] = step_rotation * sim.particles.x[i];
+    }
+    // At rest: this last pass adds the tilt of the last step only, so the spring has been
+    // turned by `steps` tilts and `steps` spins, the rotation by `angle`.
+    for (int i = 0; i < 2; ++i) {
+        sim.particles.w[i].setZero();
+        sim.particles.v[i].setZero();
+    }
+    sim.compute_forces();
+    expected = Eigen::AngleAxisd(angle, axis) * s0;
+    normal = sim.pairs.normal[0];
+    return sim.pairs.shear[0];
+}
+} // namespace
+
+// The incremental rotation turns the spring by the tilt, then by the twist, each to first
+// order, then restores its length; the composition of the two turns differs from the one rigid
+// rotation by half their commutator, O((omega dt)^2) per step with a fixed sign, so the spring
+// is off the Rodrigues-rotated one by O(angle omega dt) after `angle`: first order in the step.
+// Measured (angle 1 rad, omega dt = 1e-3 and 2.5e-4): 1.002e-4 and 2.501e-5 of |s|, i.e.
+// 0.100 angle omega dt, observed order 1.001. Without the twist term (checked by deleting it)
+// the error is the twist part of the rotation itself, 0.7 rad whatever the step: order 0.
+TEST(ContactPass, ShearSpringTurnsWithARotationAboutAnAxisAlongTheNormal) {
+    const double angle = 1.0; // rad
+    Vec3 expected, normal;
+    const Vec3 coarse = rigidly_rotated_spring(angle, 1000, expected, normal);
+    const double s = expected.norm();
+    const double e_coarse = (coarse - expected).norm() / s;
+    const Vec3 fine = rigidly_rotated_spring(angle, 4000, expected, normal);
+    const double e_fine = (fine - expected).norm() / s;
+    // First order: a step four times smaller, an error four times smaller (order 1.001
+    // measured; the band leaves room for the higher-order terms, and a second-order scheme
+    // (order 2) or an error that does not shrink (order 0) both fall outside it).
+    const double order = std::log(e_coarse / e_fine) / std::log(4.0);
+    EXPECT_NEAR(order, 1.0, 0.1) << "errors " << e_coarse << ", " << e_fine;
+    // Its size: 0.100 angle omega dt measured; twice that bounds it.
+    EXPECT_LT(e_fine, 0.2 * angle * angle / 4000) << e_fine;
+    EXPECT_LT(e_coarse, 0.2 * angle * angle / 1000) << e_coarse;
+    // The length is kept (rescaled every step; 4e-12 of |s| measured after 4000 rescales,
+    // round-off) and the spring stays in the contact plane.
+    EXPECT_NEAR(fine.norm(), s, 1e-10 * s);
+    EXPECT_NEAR(fine.dot(normal), 0.0, 1e-12 * s);
+}
+
 // `count` spheres of radius 15-30 um at random in a 0.2 mm cube (overlapping: a dense
 // cluster of contacts).
 namespace {
