@@ -3,6 +3,7 @@
 // wall = contact + capillary on a wet sample in equilibrium, pendular-range errors.
 #include "analysis/record.hpp"
 #include "capillary/capillary_pass.hpp"
+#include "capillary/laplace_young_solver.hpp"
 #include "core/error.hpp"
 #include "drivers/equilibrium.hpp"
 #include "io/dem_scenario.hpp"
@@ -105,6 +106,75 @@ TEST(CapillaryDem, VolumeControlledBridgeConservesWater) {
         EXPECT_LT(pair.f_cap(), previous);
         previous = pair.f_cap();
     }
+}
+
+// Volume control across rupture. The pass's rupture gap is the volume law's: against a direct
+// constant-volume Laplace-Young solve (the fold of the gap at the bridge's volume) it is within
+// the volume table's measured rupture bound, the only approximation between the two. Moved
+// across it, the bridge holds at the direct rupture gap minus that bound and is gone at the gap
+// plus it, and its water leaves the sample's water volume: a second bridge (sphere 2 touching
+// sphere 0 on the other side) keeps its own, so before = after + the lost bridge's volume.
+// Measured: the table's rupture bound is 9.8e-5 (relative), the pass's gap 1.05102e-5 m is
+// 5.1e-6 off the direct solve's; the band is the bound itself, no more.
+TEST(CapillaryDem, VolumeControlledBridgeBreaksAtTheDirectRuptureGap) {
+    Simulation sim = test::empty_simulation();
+    sim.particles.add(Vec3(0, 0, 0), r1);
+    sim.particles.add(Vec3(r1 + r2 - 1e-9, 0, 0), r2);
+    sim.particles.add(Vec3(-(r1 + r2) + 1e-9, 0, 0), r2);
+    CapillaryPassSpec spec;
+    spec.mode = "volume";
+    spec.law = law_spec();
+    auto owned = make_capillary_pass(spec);
+    BridgePass* pass = owned.get();
+    sim.extra_passes.push_back(std::move(owned));
+    sim.dt = 1e-9;
+    sim.refresh_neighbors();
+    sim.compute_forces(); // both pairs touch: two bridges form
+    ASSERT_EQ(pass->created(), 2);
+    const auto pair_of = [&](std::uint32_t j) {
+        for (std::size_t c = 0; c < sim.pairs.size(); ++c)
+            if (sim.pairs.i[c] == 0 && sim.pairs.j[c] == j) return c;
+        ADD_FAILURE() << "no pair (0, " << j << ")";
+        return std::size_t(0);
+    };
+    const auto water = [&] {
+        sim.update_diagnostics();
+        return sample_state(sim).water_volume;
+    };
+    const double v_moved = sim.pairs.bridge_volume[pair_of(1)];
+    const double v_kept = sim.pairs.bridge_volume[pair_of(2)];
+    ASSERT_GT(v_moved, 0.0);
+    // The same law as the pass's (same spec: its table, loaded from this test's cache).
+    const VolumeBridgeLaw law(law_spec());
+    ASSERT_NE(law.table(), nullptr);
+    const double bound = law.table()->error_bound().rupture;
+    ASSERT_GT(bound, 0.0);
+    const VolumeControlled direct =
+        solve_volume_controlled(r2 / r1, 0.0, v_moved / (r1 * r1 * r1), 0.0);
+    const double rupture = direct.rupture_gap * r1; // m
+    EXPECT_LE(std::abs(sim.pairs.rupture_gap[pair_of(1)] / rupture - 1.0), bound)
+        << "pass " << sim.pairs.rupture_gap[pair_of(1)] << " m, direct " << rupture << " m";
+    const auto move_to = [&](double gap) {
+        sim.particles.x[1] = Vec3(r1 + r2 + gap, 0, 0);
+        sim.compute_forces();
+    };
+    // Just inside the band: the bridge holds with its formation volume.
+    move_to(rupture * (1.0 - bound) * (1.0 - 1e-9));
+    ASSERT_TRUE(sim.pairs.bridge[pair_of(1)]);
+    EXPECT_GT(sim.pairs.f_cap[pair_of(1)], 0.0);
+    const double before = water();
+    EXPECT_DOUBLE_EQ(before, v_moved + v_kept);
+    // Just past it: gone, with its force and its water.
+    move_to(rupture * (1.0 + bound) * (1.0 + 1e-9));
+    EXPECT_FALSE(sim.pairs.bridge[pair_of(1)]);
+    EXPECT_EQ(sim.pairs.f_cap[pair_of(1)], 0.0);
+    EXPECT_EQ(sim.pairs.bridge_volume[pair_of(1)], 0.0);
+    EXPECT_EQ(pass->ruptured(), 1);
+    EXPECT_EQ(pass->states_in_use(), 1u);
+    const double after = water();
+    ASSERT_TRUE(sim.pairs.bridge[pair_of(2)]);
+    EXPECT_EQ(after, v_kept);
+    EXPECT_DOUBLE_EQ(before, after + v_moved);
 }
 
 // Sr = Vw / (V - Vsolid) for two bridged spheres in a known box.
