@@ -8,8 +8,9 @@ function(pendular_test name label)
   if(NOT T_PROCESSORS)
     set(T_PROCESSORS 1)
   endif()
-  add_executable(${name} ${T_SOURCES})
-  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main)
+  # support/test_main.cpp: GoogleTest's main plus a table cache of the test's own.
+  add_executable(${name} ${T_SOURCES} support/test_main.cpp)
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE PENDULAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                              PENDULAR_BINARY="$<TARGET_FILE:pendular>")
@@ -64,7 +65,8 @@ pendular_test(test_capillary_volume_table unit LIBS pendular_capillary nlohmann_
               SOURCES unit/test_capillary_volume_table.cpp)
 pendular_test(test_capillary_table_threads consistency PROCESSORS 2 LIBS pendular_capillary OpenMP::OpenMP_CXX
               SOURCES unit/test_capillary_table_threads.cpp)
-pendular_test(test_bridge_cli unit LIBS nlohmann_json::nlohmann_json SOURCES unit/test_bridge_cli.cpp)
+pendular_test(test_bridge_cli unit LIBS pendular_capillary nlohmann_json::nlohmann_json
+              SOURCES unit/test_bridge_cli.cpp)
 add_dependencies(test_bridge_cli pendular)
 pendular_test(test_bridge_limits validation LIBS pendular_capillary
               SOURCES validation/test_bridge_limits.cpp)
@@ -111,6 +113,9 @@ if(CLANG_FORMAT)
            COMMAND ${CMAKE_COMMAND} -DCLANG_FORMAT=${CLANG_FORMAT} -DROOT=${PROJECT_SOURCE_DIR}
                    -P ${PROJECT_SOURCE_DIR}/cmake/check_format.cmake)
   set_tests_properties(format PROPERTIES LABELS format)
+else()
+  message(WARNING "clang-format not found: the format test is not registered (formatting is "
+                 "not checked)")
 endif()
 
 # ---- docs: the generated scenario reference is up to date ----
