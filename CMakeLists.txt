@@ -29,17 +29,33 @@ include(cmake/warnings.cmake)
 # nothing traps floating-point exceptions: without -fno-trapping-math GCC keeps the selects of
 # the contact kernel as branches unless AVX-512 masks are available (the loop stays scalar).
 # Neither flag changes a result.
-add_compile_options(-fno-math-errno -fno-trapping-math)
+# No fused multiply-adds in any configuration: a fused a*b+c rounds once instead of twice,
+# so results would depend on the instruction set the build targets.
+add_compile_options(-fno-math-errno -fno-trapping-math -ffp-contract=off)
 # The contact pass is written for SIMD over pairs; -march=native lets it use the machine's
-# widest vectors (AVX2 / AVX-512). Off for a binary that must run on other CPUs.
+# widest vectors (AVX2 / AVX-512). PENDULAR_MARCH names a target instead (x86-64-v3 for an
+# AVX2 binary); PENDULAR_NATIVE=OFF without it builds for the compiler's baseline (portable).
 option(PENDULAR_NATIVE "Optimise for the CPU of the building machine (-march=native)" ON)
-if(PENDULAR_NATIVE)
-  add_compile_options(-march=native -ffp-contract=off)
+set(PENDULAR_MARCH "" CACHE STRING "Target instruction set (-march=...), e.g. x86-64-v3")
+if(PENDULAR_MARCH)
+  add_compile_options(-march=${PENDULAR_MARCH})
+elseif(PENDULAR_NATIVE)
+  add_compile_options(-march=native)
+endif()
+if(PENDULAR_MARCH OR PENDULAR_NATIVE)
   # GCC 12 warns about its own AVX-512 intrinsics once Eigen's AVX-512 code is inlined
   # (false positive, GCC bug 105593, fixed in GCC 13).
   if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
     add_compile_options(-Wno-maybe-uninitialized)
   endif()
+endif()
+# AddressSanitizer + UndefinedBehaviorSanitizer (the "sanitize" preset): any finding stops
+# the test that hit it.
+option(PENDULAR_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(PENDULAR_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
 endif()
 
 add_subdirectory(src)

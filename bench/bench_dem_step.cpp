@@ -110,13 +110,17 @@ void BM_DemStep(benchmark::State& state) {
     state.counters["dt"] = sim.dt;
     state.counters["pairs"] = double(sim.pairs.size());
     state.counters["contacts"] = double(touching);
+    long wall_touching = 0;
+    for (double o : sim.wall_contacts.overlap) wall_touching += o > 0;
+    state.counters["wall_contacts"] = double(wall_touching);
     long bridges = 0;
     for (auto b : sim.pairs.bridge) bridges += b;
     state.counters["bridges"] = double(bridges);
     state.counters["rebuilds"] = double(sim.neighbors.rebuilds() - rebuilds0);
     memory_counters(sim, state);
 }
-BENCHMARK(BM_DemStep)->Unit(benchmark::kMillisecond)->MinTime(3.0);
+// Wall-clock time (not the main thread's CPU time), the clock the YADE comparison uses.
+BENCHMARK(BM_DemStep)->Unit(benchmark::kMillisecond)->MinTime(3.0)->UseRealTime();
 
 // A step that rebuilds the neighbour lists (cell grid, pair merge, CSR, wall candidates):
 // minus BM_DemStep, the cost of one rebuild, to weigh against the skin's pairs per step.
@@ -130,7 +134,7 @@ void BM_DemStepWithRebuild(benchmark::State& state) {
     state.SetItemsProcessed(state.iterations() * long(sim.particles.size()));
     state.counters["pairs"] = double(sim.pairs.size());
 }
-BENCHMARK(BM_DemStepWithRebuild)->Unit(benchmark::kMillisecond)->MinTime(1.0);
+BENCHMARK(BM_DemStepWithRebuild)->Unit(benchmark::kMillisecond)->MinTime(1.0)->UseRealTime();
 
 } // namespace
 

@@ -50,15 +50,21 @@ for k, r in enumerate(rounds, 1):
     o, t = r["ours"], r["theirs"]
     ratio = o["items_per_second"] / t["particle_steps_per_second"]
     ratios.append(ratio)
-    print(f"round {k}: pendular {o['real_time']:.3f} ms/step ({o['contacts']:.0f} contacts), "
-          f"yade {t['ms_per_step']:.3f} ms/step ({t['real_interactions']} real interactions), "
+    print(f"round {k}: pendular {o['real_time']:.3f} ms/step ({o['contacts']:.0f} sphere-sphere "
+          f"and {o.get('wall_contacts', 0):.0f} sphere-wall contacts, {o['rebuilds']:.0f} "
+          f"neighbour rebuilds), yade {t['ms_per_step']:.3f} ms/step "
+          f"({t.get('sphere_contacts', t['real_interactions'])} sphere-sphere and "
+          f"{t.get('wall_contacts', '?')} sphere-wall contacts), "
           f"{t['threads']} threads: ratio {ratio:.1f}")
 o, t = rounds[0]["ours"], rounds[0]["theirs"]
+cpu = next((l.split(":", 1)[1].strip() for l in open("/proc/cpuinfo")
+            if l.startswith("model name")), "unknown CPU")
+print(f"CPU: {cpu}")
 print(f"{o['spheres']:.0f} spheres; ratio pendular / yade (per-step throughput): median "
       f"{statistics.median(ratios):.1f}, range {min(ratios):.1f}-{max(ratios):.1f} "
       f"over {len(ratios)} rounds")
 print(json.dumps({"ratios": ratios, "median_ratio": statistics.median(ratios),
                   "pendular_ms_per_step": [r["ours"]["real_time"] for r in rounds],
                   "yade_ms_per_step": [r["theirs"]["ms_per_step"] for r in rounds],
-                  "spheres": int(o["spheres"]), "threads": int(t["threads"])}))
+                  "spheres": int(o["spheres"]), "threads": int(t["threads"]), "cpu": cpu}))
 PY

@@ -18,7 +18,8 @@ print(f"{'':>7} arrays: {b['bytes_per_sphere']:.0f} bytes per sphere, {b['bytes_
 out = {"spheres": int(b["spheres"]), "threads": int(threads), "wet": wet == "1",
        "ms_per_step": b["real_time"], "cpu_ms_per_step": b["cpu_time"],
        "particle_steps_per_second": b["items_per_second"], "contacts": int(b["contacts"]),
-       "pairs": int(b["pairs"]), "peak_rss_mib": rss_mib,
+       "pairs": int(b["pairs"]), "wall_contacts": int(b.get("wall_contacts", 0)),
+       "rebuilds": int(b.get("rebuilds", 0)), "peak_rss_mib": rss_mib,
        "bytes_per_sphere": b["bytes_per_sphere"], "bytes_per_pair": b["bytes_per_pair"]}
 for r in results[1:]:
     if r["name"].startswith("BM_DemStepWithRebuild"):

@@ -41,7 +41,10 @@ O.run(steps, True)
 wall = time.time() - t0
 n = len(spheres)
 contacts = sum(1 for i in O.interactions if i.isReal)
+# bodies 0-5 are the walls
+wall_contacts = sum(1 for i in O.interactions if i.isReal and min(i.id1, i.id2) < 6)
 print(json.dumps({"program": "yade", "spheres": n, "steps": steps, "seconds": wall,
                   "ms_per_step": 1e3 * wall / steps,
                   "particle_steps_per_second": n * steps / wall,
-                  "real_interactions": contacts, "threads": O.numThreads}))
+                  "real_interactions": contacts, "sphere_contacts": contacts - wall_contacts,
+                  "wall_contacts": wall_contacts, "threads": O.numThreads}))
