@@ -56,6 +56,12 @@ if(PENDULAR_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all
                       -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
+  # The same GCC 12 false positive as above, reported as -Wuninitialized once the sanitizers
+  # instrument the AVX-512 intrinsics.
+  if((PENDULAR_MARCH OR PENDULAR_NATIVE) AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND
+     CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+    add_compile_options(-Wno-uninitialized)
+  endif()
 endif()
 
 add_subdirectory(src)
