@@ -395,9 +395,18 @@ may reallocate them); `branches` and `contact_forces` are computed copies.)doc")
                 d["p"] = rec.p;
                 d["alpha"] = rec.alpha;
                 d["additivity_error"] = rec.additivity_error;
+                const EnergyBalance& e = rec.energy;
+                d["E_kinetic"] = e.kinetic;
+                d["E_elastic"] = e.elastic;
+                d["W_boundary"] = e.boundary_work;
+                d["W_capillary"] = e.capillary_work;
+                d["D_friction"] = e.friction;
+                d["D_damping"] = e.damping;
+                d["energy_residual"] = e.residual();
                 return d;
             },
-            "deviator, mean stress, capillary anisotropy and additivity error of the state");
+            "deviator, mean stress, capillary anisotropy, additivity error and energy balance "
+            "terms (J) of the state");
 
     m.def(
         "solve_bridge",

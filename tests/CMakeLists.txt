@@ -53,6 +53,8 @@ pendular_test(test_capillary_dem validation LIBS pendular_run
 pendular_test(test_quasi_static validation LIBS pendular_run SOURCES validation/test_quasi_static.cpp)
 pendular_test(test_density_scaling validation LIBS pendular_run
               SOURCES validation/test_density_scaling.cpp)
+pendular_test(test_energy_balance validation LIBS pendular_run
+              SOURCES validation/test_energy_balance.cpp)
 pendular_test(test_dem_preparation validation LIBS pendular_run
               SOURCES validation/test_dem_preparation.cpp)
 

@@ -2,6 +2,7 @@ add_library(pendular_analysis STATIC
   stress.cpp
   sample_state.cpp
   record.cpp
+  energy.cpp
   fabric.cpp
   meniscus_fusion.cpp
 )

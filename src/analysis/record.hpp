@@ -1,5 +1,6 @@
 #pragma once
 /// Record: every measurement of one instant (a row of series.csv), computed from the state.
+#include "analysis/energy.hpp"
 #include "analysis/sample_state.hpp"
 #include "analysis/stress.hpp"
 
@@ -26,6 +27,7 @@ struct Record {
     double p = 0.0;                     ///< mean wall stress (Pa)
     Vec3 additivity = Vec3::Zero();     ///< |wall - cont - cap| / |wall| per axis (-)
     double additivity_error = 0.0;      ///< largest of the three (-)
+    EnergyBalance energy;               ///< energy balance terms (J)
 };
 
 /// Measures a record of the current state.

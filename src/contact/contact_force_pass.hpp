@@ -41,6 +41,13 @@ public:
     /// Writes the sums of compute_summed() for spheres [first, last) into p.f and p.torque
     /// (see SummedStepHooks::after). Threads may publish disjoint ranges at once.
     virtual void publish_sums(ParticleStore& p, std::size_t first, std::size_t last) const = 0;
+    /// Whether the pass adds up the energy its slides dissipate (the energy balance).
+    virtual void track_slip(bool on) = 0;
+    /// Energy dissipated by Coulomb slides in the last pass (J; 0 unless tracked), summed in
+    /// pair order (the same at any thread count).
+    virtual double slip_dissipation() const = 0;
+    /// Elastic energy stored in the contacts of the pair table (J), as the last pass left it.
+    virtual double elastic_energy(const ParticleStore& p, const ContactTable& t) const = 0;
     /// Memory the pass keeps between steps for its sums and thread plan (bytes).
     virtual std::size_t scratch_bytes() const = 0;
     /// Stores every pair's load as compute() would have, from the pair table that

@@ -41,7 +41,8 @@ using namespace pendular::core;
 /// `double slip_limit(fn)` and `static void slide(limit, s2, PlainVec3& shear)` (the steps of
 /// its `eval`, which returns fn n + shear), and
 /// `PlainVec3 force(r1, r2, overlap, n, shear)` giving the same force (bitwise) from the
-/// updated spring.
+/// updated spring, `double elastic_energy(r1, r2, overlap, shear)` and
+/// `double slip_energy(r1, r2, limit, s2)` (the energy balance).
 template <class Law> class ContactPass final : public ContactForcePass {
 public:
     explicit ContactPass(const ContactParams& params) : params_(params), law_(params) {}
@@ -53,6 +54,7 @@ public:
     std::string name() const override { return "contact"; }
 
     void compute(const ParticleStore& p, ContactTable& t, double dt) override {
+        reset_slip(t);
         balanced_for(balance_, blocks(t), [&](std::size_t first, std::size_t last) {
             for (std::size_t b = first; b < last; ++b) run_block(p, t, dt, b, nullptr);
         });
@@ -75,6 +77,7 @@ public:
             throw std::logic_error("contact pass: the pair table is not indexed for these "
                                    "spheres (rebuild the neighbour lists first)");
         const int max_threads = omp_get_max_threads();
+        reset_slip(t);
         balance_.prepare(max_threads);
         owner_.resize(n);
         acc_.resize(n);
@@ -170,6 +173,24 @@ public:
             p.f[s] = Vec3(a.f[0], a.f[1], a.f[2]);
             p.torque[s] = Vec3(a.t[0], a.t[1], a.t[2]);
         }
+    }
+
+    void track_slip(bool on) override {
+        track_slip_ = on;
+        block_slip_.clear();
+    }
+    double slip_dissipation() const override {
+        double sum = 0.0;
+        for (const double e : block_slip_) sum += e; // block order: any thread count
+        return sum;
+    }
+    double elastic_energy(const ParticleStore& p, const ContactTable& t) const override {
+        double sum = 0.0;
+        for (std::size_t c = 0; c < t.size(); ++c)
+            if (t.gap[c] < 0.0)
+                sum += law_.elastic_energy(p.radius[t.i[c]], p.radius[t.j[c]], -t.gap[c],
+                                           plain(t.shear[c]));
+        return sum;
     }
 
     std::size_t scratch_bytes() const override {
@@ -294,10 +315,11 @@ private:
         gather_positions(p, t, begin, count, g);
         geometry_kernel(count, g);
         const std::size_t touching = gather_touching(p, t, begin, count, g, l);
+        double* slip = track_slip_ ? &block_slip_[b] : nullptr;
         if (sums)
-            kernel<true>(law_, dt, touching, l);
+            kernel<true>(law_, dt, touching, l, slip);
         else
-            kernel<false>(law_, dt, touching, l);
+            kernel<false>(law_, dt, touching, l, slip);
         scatter(g, l, begin, count, touching, t, sums == nullptr);
         if (sums) {
             // Pairs are sorted by i, and j > i: past last_foreign every sphere is mine.
@@ -519,9 +541,10 @@ private:
     /// The law on the block's touching pairs, in three loops: the elastic step on every lane
     /// (SIMD), the Coulomb slide on the sliding lanes only (its square root and division were
     /// a tenth of the kernel, and in a packing near equilibrium few contacts slide), then the
-    /// forces (SIMD). The same operations as Law::eval, so the same bits.
+    /// forces (SIMD). The same operations as Law::eval, so the same bits. `slip` (if not null)
+    /// receives the energy the slides dissipate.
     template <bool torques>
-    static void kernel(const Law& law_ref, double dt, std::size_t count, Lanes& l) {
+    static void kernel(const Law& law_ref, double dt, std::size_t count, Lanes& l, double* slip) {
         // Not `omp simd`: GCC 12 turns the loop's small structs into per-lane arrays under it
         // and then gives up. `ivdep` tells it that the lanes are independent (it cannot prove
         // that the law's parameters are not among the outputs).
@@ -560,6 +583,7 @@ private:
             V s = V::lane(l.shear, k);
             Law::slide(l.cap[k], l.s2[k], s);
             s.to_lane(l.shear, k);
+            if (slip) *slip += law.slip_energy(l.ri[k], l.rj[k], l.cap[k], l.s2[k]);
         }
 #pragma GCC ivdep
         for (std::size_t k = 0; k < count; ++k) {
@@ -615,8 +639,15 @@ private:
         for (std::size_t q = 0; q < touching; ++q) store_load(l, q, t.load[begin + g.pair_of[q]]);
     }
 
+    /// Zeroes the per-block slide energies before a pass that tracks them.
+    void reset_slip(const ContactTable& t) {
+        if (track_slip_) block_slip_.assign(blocks(t), 0.0);
+    }
+
     ContactParams params_;
     Law law_;
+    bool track_slip_ = false;
+    mutable std::vector<double> block_slip_; ///< per block: energy its slides dissipated (J)
     ThreadBalance balance_; ///< per-thread ranges of blocks (results do not depend on them)
     // compute_summed's scratch, kept between steps (no allocation per step).
     std::vector<SphereSum> acc_;                     ///< per sphere: the summed pass's sums

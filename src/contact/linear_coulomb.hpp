@@ -61,6 +61,21 @@ struct LinearCoulomb {
         return fn * n + shear;
     }
 
+    /// Elastic energy a contact stores (J): Fn^2 / (2 Kn) + |Ft|^2 / (2 Kt), from the overlap
+    /// and the spring the step left.
+    double elastic_energy(double r1, double r2, double overlap, PlainVec3 shear) const {
+        const double k = kn(r1, r2), kt = ratio * k;
+        return 0.5 * k * overlap * overlap + (kt > 0.0 ? 0.5 * dot(shear, shear) / kt : 0.0);
+    }
+    /// Energy a slide dissipates (J), s2 = |trial|^2 the spring before `slide`: the force
+    /// limit times the slip, (|trial| - limit) / Kt (YADE's plastic dissipation). Exact for a
+    /// contact that keeps sliding, zero without friction; taking the spring's whole energy
+    /// drop instead, (|trial|^2 - limit^2) / 2 Kt, counts a slip of u twice its Kt u^2 / 2.
+    double slip_energy(double r1, double r2, double limit, double s2) const {
+        const double kt = ratio * kn(r1, r2);
+        return kt > 0.0 ? (std::sqrt(s2) - limit) * limit / kt : 0.0;
+    }
+
     /// The same with Eigen vectors (tests, single contacts).
     Vec3 eval(double r1, double r2, double overlap, const Vec3& n, const Vec3& dut,
               Vec3& shear) const {

@@ -25,6 +25,7 @@ void add_wall_forces(ParticleStore& p, const WallSet& walls, WallContacts& wc,
             wc.force[c] = 0.0;
             wc.overlap[c] = 0.0;
             wc.stiffness[c] = 0.0;
+            wc.friction_power[c] = 0.0;
             continue;
         }
         const double kn = 2.0 * params.young_modulus * p.radius[i];
@@ -33,6 +34,7 @@ void add_wall_forces(ParticleStore& p, const WallSet& walls, WallContacts& wc,
         wc.overlap[c] = overlap;
         wc.stiffness[c] = kn;
         p.f[i][a] += sgn * fn;
+        wc.friction_power[c] = 0.0;
         if (mu > 0.0) {
             // Optional wall friction: kinetic Coulomb drag opposing the sliding velocity of the
             // contact point (no elastic shear spring on walls).
@@ -45,6 +47,7 @@ void add_wall_forces(ParticleStore& p, const WallSet& walls, WallContacts& wc,
                 const Vec3 ft = -(mu * fn / speed) * vc;
                 p.f[i] += ft;
                 p.torque[i] += arm.cross(ft);
+                wc.friction_power[c] = mu * fn * speed;
             }
         }
     }

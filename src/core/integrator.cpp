@@ -8,16 +8,6 @@
 namespace pendular::core {
 
 namespace {
-inline double damped(double force, double v_mid, double damping) {
-    // Branch-free: the sign of F v changes at random from sphere to sphere, so a branch here
-    // mispredicts about half the time (measured: 18 % of a step before).
-    const double s = force * v_mid;
-    const double sign = double(s > 0.0) - double(s < 0.0);
-    return force * (1.0 - damping * sign);
-}
-} // namespace
-
-namespace {
 constexpr std::size_t block = 64;
 
 /// Spheres of blocks [first_block, last_block): each block's inverse masses spread to one per
@@ -39,10 +29,11 @@ void integrate_blocks(std::size_t first_block, std::size_t last_block, std::size
             }
         const std::size_t q0 = 3 * first;
         for (std::size_t q = 0; q < 3 * count; ++q) {
-            const double fd = damped(f[q0 + q], v[q0 + q] + 0.5 * dt * f[q0 + q] * im[q], damping);
+            const double fd =
+                cundall_damped(f[q0 + q], v[q0 + q] + 0.5 * dt * f[q0 + q] * im[q], damping);
             v[q0 + q] += dt * fd * im[q];
             const double td =
-                damped(tq[q0 + q], w[q0 + q] + 0.5 * dt * tq[q0 + q] * ii[q], damping);
+                cundall_damped(tq[q0 + q], w[q0 + q] + 0.5 * dt * tq[q0 + q] * ii[q], damping);
             w[q0 + q] += dt * td * ii[q];
             x[q0 + q] += dt * v[q0 + q];
         }

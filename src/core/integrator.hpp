@@ -8,6 +8,15 @@
 
 namespace pendular::core {
 
+/// A force (or torque) component after Cundall's damping: F (1 - damping sign(F v_mid)).
+/// Branch-free: the sign of F v changes at random from sphere to sphere, so a branch here
+/// mispredicts about half the time (measured: 18 % of a step before).
+inline double cundall_damped(double force, double v_mid, double damping) {
+    const double s = force * v_mid;
+    const double sign = double(s > 0.0) - double(s < 0.0);
+    return force * (1.0 - damping * sign);
+}
+
 /// Advances velocities by dt*F/m and positions by dt*v (the explicit second-order scheme of
 /// the paper, section 3). Cundall damping scales each force component by
 /// (1 - damping * sign(F_k * v_k)) with v evaluated at mid-step, so it removes energy only

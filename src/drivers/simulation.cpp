@@ -51,6 +51,11 @@ void Simulation::advance() {
     const auto add_walls = [&](std::size_t first, std::size_t last) {
         add_wall_forces(particles, walls, wall_contacts, params, first, last);
     };
+    contact->track_slip(track_energy);
+    if (track_energy) {
+        v_before_ = particles.v;
+        w_before_ = particles.w;
+    }
     if (sums_in_contact_pass()) {
         advance_dry(add_walls);
     } else {
@@ -60,6 +65,9 @@ void Simulation::advance() {
     }
     sum_wall_loads(walls, wall_contacts);
     move_walls();
+    if (track_energy)
+        account_step(energy, particles, pairs, walls, wall_contacts, dt, damping,
+                     {v_before_, w_before_, contact->slip_dissipation(), !extra_passes.empty()});
     time += dt;
     ++step;
 }

@@ -5,6 +5,7 @@
 #include "core/particle_store.hpp"
 #include "core/thread_balance.hpp"
 #include "core/wall_set.hpp"
+#include "drivers/energy_ledger.hpp"
 #include "neighbor/contact_table.hpp"
 #include "neighbor/neighbor_list.hpp"
 #include "neighbor/wall_contacts.hpp"
@@ -44,6 +45,10 @@ public:
     /// pairs' loads unstored until update_diagnostics(); false: always store and gather them
     /// (the same bits, slower; for tests).
     bool sum_in_contact_pass = true;
+    /// Whether each step adds its work and dissipation to `energy` (the energy balance:
+    /// a copy of the velocities and a pass over spheres and pairs per step).
+    bool track_energy = false;
+    EnergyLedger energy; ///< work and dissipation since the start (when tracked)
 
     /// Recomputes the neighbour range from the passes and forces a rebuild (after a change of
     /// radii, laws or passes).
@@ -69,6 +74,7 @@ private:
     void advance_dry(const std::function<void(std::size_t, std::size_t)>& add_walls);
     void move_walls();
     ThreadBalance gather_balance_, integrate_balance_; ///< threads' sphere ranges
+    std::vector<Vec3> v_before_, w_before_; ///< velocities before the step (energy balance)
 };
 
 } // namespace pendular::drivers

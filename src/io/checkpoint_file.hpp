@@ -20,7 +20,7 @@ namespace pendular::io {
 /// Version of the checkpoint layout; bumped whenever what a checkpoint holds changes
 /// (2: the recorder's count of rows deferred out of transients; 3: the pair load's half
 /// overlap, one cache line per pair, and the bridges' force at contact).
-inline constexpr std::uint32_t checkpoint_format_version = 3;
+inline constexpr std::uint32_t checkpoint_format_version = 4;
 
 /// Writes `payload` to `path` atomically. Throws OutputError naming the file on I/O failure
 /// (disk full, file size limit), after removing the incomplete temporary file: `path` and

@@ -63,6 +63,8 @@ void save_run_state(ArchiveWriter& a, const Simulation& sim_c, const Protocol& p
     a.put(sim.dt);
     a.put(sim.time);
     a.put(sim.step);
+    a.put<std::uint8_t>(sim.track_energy);
+    a.put(sim.energy);
     a.put<std::uint32_t>(tag_stages);
     a.put<std::uint64_t>(cursor.stage);
     a.put<std::uint8_t>(cursor.begun);
@@ -110,6 +112,8 @@ void load_run_state(ArchiveReader& a, Simulation& sim, Protocol& protocol, Proto
     a.get(sim.dt);
     a.get(sim.time);
     a.get(sim.step);
+    sim.track_energy = a.get<std::uint8_t>() != 0;
+    a.get(sim.energy);
     a.expect(tag_stages, "stages");
     cursor.stage = a.get<std::uint64_t>();
     cursor.begun = a.get<std::uint8_t>() != 0;

@@ -53,7 +53,14 @@ const std::vector<std::string>& series_columns() {
                                                      "additivity_xx",
                                                      "additivity_yy",
                                                      "additivity_zz",
-                                                     "additivity_error"};
+                                                     "additivity_error",
+                                                     "E_kinetic",
+                                                     "E_elastic",
+                                                     "W_boundary",
+                                                     "W_capillary",
+                                                     "D_friction",
+                                                     "D_damping",
+                                                     "energy_residual"};
     return columns;
 }
 
@@ -111,8 +118,11 @@ void SeriesWriter::write(const Record& r) {
                         k(0, 1), k(0, 2), k(1, 2));
     out_ << fmt::format("{:.9g},{:.9g},{:.6g},{:.9g},{:.9g},", r.cap_axial, r.cap_lateral, r.alpha,
                         r.q, r.p);
-    out_ << fmt::format("{:.6g},{:.6g},{:.6g},{:.6g}\n", r.additivity[0], r.additivity[1],
+    out_ << fmt::format("{:.6g},{:.6g},{:.6g},{:.6g},", r.additivity[0], r.additivity[1],
                         r.additivity[2], r.additivity_error);
+    const EnergyBalance& e = r.energy;
+    out_ << fmt::format("{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g}\n", e.kinetic, e.elastic,
+                        e.boundary_work, e.capillary_work, e.friction, e.damping, e.residual());
     require_written(out_, path_); // a killed run keeps its rows; a full disk stops the run
     ++rows_;
 }

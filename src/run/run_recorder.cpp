@@ -94,6 +94,7 @@ void put_record(ArchiveWriter& a, const std::optional<Record>& r) {
     for (double v : {r->cap_axial, r->cap_lateral, r->alpha, r->q, r->p}) a.put(v);
     a.put(r->additivity);
     a.put(r->additivity_error);
+    a.put(r->energy);
 }
 
 void get_record(ArchiveReader& a, std::optional<Record>& out) {
@@ -115,6 +116,7 @@ void get_record(ArchiveReader& a, std::optional<Record>& out) {
     for (double* v : {&r.cap_axial, &r.cap_lateral, &r.alpha, &r.q, &r.p}) a.get(*v);
     a.get(r.additivity);
     a.get(r.additivity_error);
+    a.get(r.energy);
     out = std::move(r);
 }
 

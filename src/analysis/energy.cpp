@@ -1,0 +1,27 @@
+#include "analysis/energy.hpp"
+
+namespace pendular::analysis {
+using namespace pendular::core;
+
+double kinetic_energy(const ParticleStore& p) {
+    double sum = 0.0;
+    for (std::size_t i = 0; i < p.size(); ++i)
+        sum += p.v[i].squaredNorm() / p.inv_mass[i] + p.w[i].squaredNorm() / p.inv_inertia[i];
+    return 0.5 * sum;
+}
+
+EnergyBalance energy_balance(const Simulation& sim) {
+    EnergyBalance e;
+    e.kinetic = kinetic_energy(sim.particles);
+    e.elastic = sim.contact->elastic_energy(sim.particles, sim.pairs);
+    const WallContacts& wc = sim.wall_contacts;
+    for (std::size_t c = 0; c < wc.force.size(); ++c) // linear walls: Fn overlap / 2
+        if (wc.overlap[c] > 0.0) e.elastic += 0.5 * wc.force[c] * wc.overlap[c];
+    e.boundary_work = sim.energy.boundary_work;
+    e.capillary_work = sim.energy.capillary_work;
+    e.friction = sim.energy.friction_dissipation;
+    e.damping = sim.energy.damping_dissipation;
+    return e;
+}
+
+} // namespace pendular::analysis
