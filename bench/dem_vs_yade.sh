@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
-# pendular vs YADE 2023.02 per-step cost on the same dense packing, same law and damping,
-# same time step, same thread count, measured in one run; prints both and the ratio.
+# pendular vs YADE 2023.02 per-step cost on the same dense packing, same law and damping
+# (walls included: Kn = 2 E R in both, bench/yade_dem_step.py), same time step, measured in
+# one run; prints both and the ratio. pendular runs at THREADS; YADE at 1 and at THREADS
+# threads, and the faster counts (on 2 cores its second thread may not pay).
 #   bash bench/dem_vs_yade.sh [PACKING_FILE] [THREADS]
 # PACKING_FILE: a packing written by `pendular run --set output.packing_file=...`
 # (x y z r per line with a "# box" line). Without one (or with "-"), the script prepares
@@ -39,23 +41,34 @@ for round in $(seq "$rounds"); do
          "$build/bench/bench_dem_step" --benchmark_filter='BM_DemStep/' --benchmark_format=json \
          --benchmark_min_time=3)
   dt=$(echo "$ours" | /usr/bin/python3 -c 'import json,sys; print(json.load(sys.stdin)["benchmarks"][0]["dt"])')
-  theirs=$(PYTHONPATH=bench PACKING="$packing" STEPS=$steps DT=$dt yade -j "$threads" -n -x bench/yade_dem_step.py 2>/dev/null | grep '^{')
-  results+=("$(/usr/bin/python3 -c 'import json,sys; print(json.dumps({"ours": json.loads(sys.argv[1])["benchmarks"][0], "theirs": json.loads(sys.argv[2])}))' "$ours" "$theirs")")
+  yade_runs=()
+  for yade_threads in $(printf '%s\n' 1 "$threads" | sort -un); do
+    yade_runs+=("$(PYTHONPATH=bench PACKING="$packing" STEPS=$steps DT=$dt \
+      yade -j "$yade_threads" -n -x bench/yade_dem_step.py 2>/dev/null | grep '^{')")
+  done
+  results+=("$(/usr/bin/python3 -c '
+import json, sys
+runs = [json.loads(a) for a in sys.argv[2:]]
+print(json.dumps({"ours": json.loads(sys.argv[1])["benchmarks"][0],
+                  "theirs": min(runs, key=lambda r: r["ms_per_step"]),
+                  "theirs_all": {str(r["threads"]): r["ms_per_step"] for r in runs}}))' \
+    "$ours" "${yade_runs[@]}")")
 done
-/usr/bin/python3 - "${results[@]}" <<'PY'
-import json, statistics, sys
+THREADS=$threads /usr/bin/python3 - "${results[@]}" <<'PY'
+import json, os, statistics, sys
 rounds = [json.loads(a) for a in sys.argv[1:]]
 ratios = []
 for k, r in enumerate(rounds, 1):
     o, t = r["ours"], r["theirs"]
     ratio = o["items_per_second"] / t["particle_steps_per_second"]
     ratios.append(ratio)
-    print(f"round {k}: pendular {o['real_time']:.3f} ms/step ({o['contacts']:.0f} sphere-sphere "
+    print(f"round {k}: pendular {o['real_time']:.3f} ms/step at {os.environ['THREADS']} threads ({o['contacts']:.0f} sphere-sphere "
           f"and {o.get('wall_contacts', 0):.0f} sphere-wall contacts, {o['rebuilds']:.0f} "
           f"neighbour rebuilds), yade {t['ms_per_step']:.3f} ms/step "
           f"({t.get('sphere_contacts', t['real_interactions'])} sphere-sphere and "
-          f"{t.get('wall_contacts', '?')} sphere-wall contacts), "
-          f"{t['threads']} threads: ratio {ratio:.1f}")
+          f"{t.get('wall_contacts', '?')} sphere-wall contacts, {t.get('rebuilds', '?')} "
+          f"collider runs) at its faster thread count, {t['threads']} "
+          f"(ms/step by threads: {r['theirs_all']}): ratio {ratio:.1f}")
 o, t = rounds[0]["ours"], rounds[0]["theirs"]
 cpu = next((l.split(":", 1)[1].strip() for l in open("/proc/cpuinfo")
             if l.startswith("model name")), "unknown CPU")
@@ -66,5 +79,7 @@ print(f"{o['spheres']:.0f} spheres; ratio pendular / yade (per-step throughput):
 print(json.dumps({"ratios": ratios, "median_ratio": statistics.median(ratios),
                   "pendular_ms_per_step": [r["ours"]["real_time"] for r in rounds],
                   "yade_ms_per_step": [r["theirs"]["ms_per_step"] for r in rounds],
-                  "spheres": int(o["spheres"]), "threads": int(t["threads"]), "cpu": cpu}))
+                  "yade_threads": [r["theirs"]["threads"] for r in rounds],
+                  "spheres": int(o["spheres"]), "threads": int(os.environ["THREADS"]),
+                  "cpu": cpu}))
 PY
