@@ -5,7 +5,8 @@
 // (env PENDULAR_BENCH_PACKING); PENDULAR_BENCH_TILE=a,b,c replicates it a x b x c times
 // to make larger dense samples; PENDULAR_BENCH_WET=1 adds the capillary pass (10 kPa suction,
 // bridges at every contact); PENDULAR_BENCH_SKIN sets the Verlet skin (fraction of the mean
-// radius, default: that of `pendular run`). Threads: OMP_NUM_THREADS. See bench/README.md.
+// radius, default: that of `pendular run`); PENDULAR_BENCH_ENERGY=1 tracks the energy balance
+// as `pendular run` does. Threads: OMP_NUM_THREADS. See bench/README.md.
 #include "capillary/capillary_pass.hpp"
 #include "contact/registry.hpp"
 #include "drivers/protocol.hpp"
@@ -72,6 +73,8 @@ Simulation load_sample() {
             *std::max_element(sim.particles.radius.begin(), sim.particles.radius.end());
         sim.extra_passes.push_back(capillary::make_capillary_pass(spec));
     }
+    if (const char* energy = std::getenv("PENDULAR_BENCH_ENERGY"))
+        sim.track_energy = std::string(energy) == "1";
     choose_time_step(sim, make_run_control(io::default_dem_config()));
     sim.refresh_neighbors();
     return sim;

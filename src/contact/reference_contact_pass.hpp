@@ -1,0 +1,63 @@
+#pragma once
+/// The reference contact pass: a contact law over the pair table in its plainest form, serial,
+/// one call of Law::eval per pair on Eigen vectors, no blocks, lanes, SIMD or thread plan. It is
+/// the oracle that tests hold every fast contact path against (ContactPass::compute with the
+/// gather, compute_summed; every build), and it is written apart from them: it shares the law
+/// and nothing else.
+#include "core/particle_store.hpp"
+#include "neighbor/contact_table.hpp"
+
+#include <cmath>
+#include <vector>
+
+namespace pendular::contact {
+using namespace pendular::core;
+using namespace pendular::neighbor;
+
+/// One contact step on every pair of `t`, as the contact pass defines it: the geometry (unit
+/// normal i -> j, gap), the spring turned with the contact plane (tilt of the normal, then the
+/// mean spin about it, projected onto the new plane, length kept), the tangential displacement
+/// of the contact point (arms radius - overlap / 2) and the law; a pair that does not touch
+/// loses its spring. Writes t.normal, t.gap, t.shear, and sets `force` and `torque` (per
+/// sphere) to the sums of the pairs' forces and moments, in pair order.
+template <class Law>
+void reference_contact_forces(const Law& law, const ParticleStore& p, ContactTable& t, double dt,
+                              std::vector<Vec3>& force, std::vector<Vec3>& torque) {
+    force.assign(p.size(), Vec3::Zero());
+    torque.assign(p.size(), Vec3::Zero());
+    for (std::size_t c = 0; c < t.size(); ++c) {
+        const std::size_t i = t.i[c], j = t.j[c];
+        const double ri = p.radius[i], rj = p.radius[j];
+        const Vec3 d = p.x[j] - p.x[i];
+        const double distance = d.norm();
+        const Vec3 n = d / distance;
+        const Vec3 n_old = t.normal[c];
+        t.normal[c] = n;
+        t.gap[c] = distance - ri - rj;
+        if (!(t.gap[c] < 0.0)) {
+            t.shear[c].setZero();
+            continue;
+        }
+        const double overlap = -t.gap[c];
+        // The spring turned rigidly with the contact: a rotation by n_old x n (the tilt), then
+        // by the mean spin about n over the step, to first order each; back in the plane.
+        Vec3 s = t.shear[c];
+        const double length = s.norm();
+        s -= s.cross(n_old.cross(n));
+        s -= s.cross((0.5 * dt * (p.w[i] + p.w[j]).dot(n)) * n);
+        s -= s.dot(n) * n;
+        if (s.norm() > 0.0) s *= length / s.norm();
+        // Contact point velocities: x_i + a_i n on i, x_j - a_j n on j.
+        const double ai = ri - 0.5 * overlap, aj = rj - 0.5 * overlap;
+        const Vec3 v_rel = (p.v[j] - aj * p.w[j].cross(n)) - (p.v[i] + ai * p.w[i].cross(n));
+        const Vec3 du = dt * (v_rel - v_rel.dot(n) * n);
+        const Vec3 f = law.eval(ri, rj, overlap, n, du, s);
+        t.shear[c] = s;
+        force[j] += f;
+        force[i] -= f;
+        torque[j] += (-aj * n).cross(f);
+        torque[i] += (ai * n).cross(-f);
+    }
+}
+
+} // namespace pendular::contact

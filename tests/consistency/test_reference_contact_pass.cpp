@@ -1,0 +1,118 @@
+// The fast contact paths against the reference pass (contact/reference_contact_pass.hpp): on
+// random dense clusters with random velocities, spins, tilted old normals and springs (a share
+// of them past the Coulomb cap, so that slides and sticks share blocks), compute() with the
+// gather and compute_summed() give the reference's normals, gaps, springs, forces and torques
+// to 1e-12 of their scale, at 1 and 2 threads. Every build runs this (native, portable scalar,
+// AVX2, AVX-512 paths).
+#include "contact/gather.hpp"
+#include "contact/linear_coulomb.hpp"
+#include "contact/reference_contact_pass.hpp"
+#include "core/rng.hpp"
+#include "io/dem_scenario.hpp"
+#include "support/dem_fixtures.hpp"
+
+#include <gtest/gtest.h>
+#include <omp.h>
+
+using namespace pendular;
+using namespace pendular::core;
+using namespace pendular::contact;
+using namespace pendular::drivers;
+
+namespace {
+/// A cluster of `count` spheres (radius 15-30 um) in a cube sized for about six contacts per
+/// sphere, random motion, and a random history on every touching pair.
+Simulation random_cluster(std::uint64_t seed, int count, const ContactParams& params) {
+    Simulation sim = test::empty_simulation(params);
+    Rng rng(seed);
+    const double side = 2e-4 * std::cbrt(count / 200.0);
+    for (int k = 0; k < count; ++k)
+        sim.particles.add(Vec3(rng.uniform(0, side), rng.uniform(0, side), rng.uniform(0, side)),
+                          rng.uniform(1.5e-5, 3e-5));
+    for (std::size_t i = 0; i < sim.particles.size(); ++i) {
+        sim.particles.v[i] = Vec3(rng.normal(), rng.normal(), rng.normal()) * 1e-2;
+        sim.particles.w[i] = Vec3(rng.normal(), rng.normal(), rng.normal()) * 300.0;
+    }
+    sim.dt = 2e-8;
+    sim.refresh_neighbors();
+    sim.compute_forces(); // the pair table and its geometry
+    const LinearCoulomb law(params);
+    ContactTable& t = sim.pairs;
+    for (std::size_t c = 0; c < t.size(); ++c) {
+        // The previous step's normal, tilted by up to 0.01 rad; a spring in its plane up to
+        // twice the Coulomb cap of the current overlap.
+        Vec3 n = t.normal[c] + 0.01 * Vec3(rng.normal(), rng.normal(), rng.normal());
+        n.normalize();
+        t.normal[c] = n;
+        if (!(t.gap[c] < 0.0)) continue;
+        const double r1 = sim.particles.radius[t.i[c]], r2 = sim.particles.radius[t.j[c]];
+        const double cap = law.slip_limit(law.kn(r1, r2) * -t.gap[c]);
+        Vec3 s(rng.normal(), rng.normal(), rng.normal());
+        s -= s.dot(n) * n;
+        t.shear[c] = rng.uniform(0.0, 2.0) * cap * s.normalized();
+    }
+    return sim;
+}
+
+/// Largest difference between two arrays of 3-vectors, relative to the largest norm in `b`.
+double relative_difference(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
+    double diff = 0.0, scale = 0.0;
+    for (std::size_t k = 0; k < b.size(); ++k) {
+        diff = std::max(diff, (a[k] - b[k]).norm());
+        scale = std::max(scale, b[k].norm());
+    }
+    return scale > 0.0 ? diff / scale : diff;
+}
+
+void expect_fast_equals_reference(int threads, bool summed) {
+    omp_set_num_threads(threads);
+    const ContactParams params = io::default_dem_config().contact;
+    for (std::uint64_t seed : {3, 4, 5}) {
+        Simulation sim = random_cluster(seed, 1500, params);
+        ContactTable reference_table = sim.pairs;
+        std::vector<Vec3> force, torque;
+        reference_contact_forces(LinearCoulomb(params), sim.particles, reference_table, sim.dt,
+                                 force, torque);
+        ParticleStore& p = sim.particles;
+        if (summed) {
+            sim.contact->compute_summed(p, sim.pairs, sim.dt);
+        } else {
+            sim.contact->compute(p, sim.pairs, sim.dt);
+            ThreadBalance balance;
+            gather_pair_forces(p, sim.pairs, balance);
+        }
+        const ContactTable& t = sim.pairs;
+        long touching = 0, sliding = 0;
+        const LinearCoulomb law(params);
+        for (std::size_t c = 0; c < t.size(); ++c) {
+            if (!(reference_table.gap[c] < 0.0)) continue;
+            ++touching;
+            const double r1 = p.radius[t.i[c]], r2 = p.radius[t.j[c]];
+            const double cap = law.slip_limit(law.kn(r1, r2) * -reference_table.gap[c]);
+            sliding += reference_table.shear[c].norm() >= cap * (1.0 - 1e-12);
+        }
+        ASSERT_GT(touching, 3000) << "a dense cluster";
+        ASSERT_GT(sliding, touching / 5) << "slides and sticks side by side";
+        ASSERT_LT(sliding, touching * 4 / 5);
+        EXPECT_EQ(t.gap, reference_table.gap); // the same operations: the same bits
+        EXPECT_LT(relative_difference(t.normal, reference_table.normal), 1e-15);
+        EXPECT_LT(relative_difference(t.shear, reference_table.shear), 1e-12);
+        EXPECT_LT(relative_difference(p.f, force), 1e-12);
+        EXPECT_LT(relative_difference(p.torque, torque), 1e-12);
+    }
+    omp_set_num_threads(omp_get_num_procs());
+}
+} // namespace
+
+TEST(ReferenceContactPass, StoredLoadsAndGatherOneThread) {
+    expect_fast_equals_reference(1, false);
+}
+TEST(ReferenceContactPass, StoredLoadsAndGatherTwoThreads) {
+    expect_fast_equals_reference(2, false);
+}
+TEST(ReferenceContactPass, SummedInThePassOneThread) {
+    expect_fast_equals_reference(1, true);
+}
+TEST(ReferenceContactPass, SummedInThePassTwoThreads) {
+    expect_fast_equals_reference(2, true);
+}
