@@ -2,6 +2,8 @@
 
 #include "core/integrator.hpp"
 
+#include <algorithm>
+
 namespace pendular::drivers {
 using namespace pendular::core;
 
@@ -18,15 +20,25 @@ double damping_power(double force, double v_before, double v_after, double inv_m
 void account_step(EnergyLedger& ledger, const ParticleStore& p, const ContactTable& pairs,
                   const WallSet& walls, const WallContacts& wall_contacts, double dt,
                   double damping, const StepEnergyInputs& in) {
-    const std::size_t n = p.size();
+    // Spheres by fixed blocks, in parallel; the blocks' sums added in order (any thread count
+    // gives the same bits).
+    constexpr std::size_t block = 512;
+    const std::size_t n = p.size(), n_blocks = (n + block - 1) / block;
+    std::vector<double> block_power(n_blocks, 0.0);
+#pragma omp parallel for schedule(static)
+    for (std::size_t b = 0; b < n_blocks; ++b) {
+        double sum = 0.0;
+        for (std::size_t i = b * block; i < std::min(n, (b + 1) * block); ++i)
+            for (int a = 0; a < 3; ++a) {
+                sum += damping_power(p.f[i][a], in.v_before[i][a], p.v[i][a], p.inv_mass[i], dt,
+                                     damping);
+                sum += damping_power(p.torque[i][a], in.w_before[i][a], p.w[i][a], p.inv_inertia[i],
+                                     dt, damping);
+            }
+        block_power[b] = sum;
+    }
     double damping_power_sum = 0.0;
-    for (std::size_t i = 0; i < n; ++i)
-        for (int a = 0; a < 3; ++a) {
-            damping_power_sum +=
-                damping_power(p.f[i][a], in.v_before[i][a], p.v[i][a], p.inv_mass[i], dt, damping);
-            damping_power_sum += damping_power(p.torque[i][a], in.w_before[i][a], p.w[i][a],
-                                               p.inv_inertia[i], dt, damping);
-        }
+    for (const double w : block_power) damping_power_sum += w;
     ledger.damping_dissipation += dt * damping_power_sum;
 
     if (in.capillary) {
