@@ -44,6 +44,8 @@ pendular_test(test_every_key unit LIBS pendular_run SOURCES unit/test_every_key.
 add_dependencies(test_dem_scenario pendular)
 pendular_test(test_threads consistency PROCESSORS 2 LIBS pendular_run
               SOURCES consistency/test_threads.cpp)
+pendular_test(test_wet_threads consistency PROCESSORS 2 LIBS pendular_run
+              SOURCES consistency/test_wet_threads.cpp)
 pendular_test(test_dem_collision validation LIBS pendular_io
               SOURCES validation/test_dem_collision.cpp)
 pendular_test(test_fabric unit LIBS pendular_analysis SOURCES unit/test_fabric.cpp)
