@@ -89,6 +89,8 @@ add_dependencies(test_model_cli pendular)
 
 # ---- usability: checkpoints, CLI, Python ----
 pendular_test(test_checkpoint consistency LIBS pendular_run SOURCES unit/test_checkpoint.cpp)
+pendular_test(test_resume_threads consistency PROCESSORS 2 LIBS pendular_run
+              SOURCES consistency/test_resume_threads.cpp)
 pendular_test(test_output_errors unit LIBS pendular_run SOURCES unit/test_output_errors.cpp)
 if(PENDULAR_BUILD_PYTHON)
   # pytest: the module (tests/python), ParaView files, SIGKILL/SIGINT restarts of the CLI.

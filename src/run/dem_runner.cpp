@@ -234,7 +234,7 @@ void DemRunner::load(const std::vector<char>& payload, const std::string& origin
     const auto threads = a.get<std::int32_t>();
     if (threads != threads_)
         message(fmt::format("note: the checkpoint was written with {} thread(s), this run uses "
-                            "{}: the result is not bitwise that of an uninterrupted run",
+                            "{} (no result depends on the thread count)",
                             threads, threads_));
     load_run_state(a, sim_, protocol_, cursor_);
     recorder_->load(a);
