@@ -1,6 +1,6 @@
 """Checkpoint and restart through the CLI: a run killed with SIGKILL and resumed ends in the
 state of an uninterrupted run (same thread count), its series has no duplicated or missing
-rows; SIGINT stops after a checkpoint; a damaged checkpoint is refused with a clear message;
+rows, at an imposed suction and with constant bridge volumes; SIGINT stops after a checkpoint; a damaged checkpoint is refused with a clear message;
 a write past the file size limit stops the run cleanly and resumably."""
 import json
 import shutil
@@ -14,6 +14,7 @@ import pytest
 from conftest import BINARY, SMALL, cli, set_args
 
 SCENARIO = dict(SMALL, **{"output.checkpoint.every": 2000, "output.checkpoint.keep": 100})
+VOLUME_SCENARIO = dict(SCENARIO, **{"capillary.mode": "volume"})
 COMMON = ["--quiet", "--no-figures", "--threads", "1"]
 
 
@@ -25,8 +26,16 @@ def reference(tmp_path_factory):
     return out
 
 
-def start(out):
-    return subprocess.Popen([BINARY, "run", *COMMON, *set_args(SCENARIO), "-o", str(out)],
+@pytest.fixture(scope="module")
+def volume_reference(tmp_path_factory):
+    out = tmp_path_factory.mktemp("ref-volume")
+    r = cli("run", *COMMON, *set_args(VOLUME_SCENARIO), "-o", out)
+    assert r.returncode == 0, r.stderr
+    return out
+
+
+def start(out, scenario=SCENARIO):
+    return subprocess.Popen([BINARY, "run", *COMMON, *set_args(scenario), "-o", str(out)],
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
 
 
@@ -69,6 +78,32 @@ def test_sigkill_then_resume_is_bitwise_identical(reference, tmp_path):
     steps = steps_of(out / "series.csv")
     assert steps == sorted(set(steps))
     assert killed_rows < len(steps) + 1, "the kill came before the end"
+
+
+def first_step_of(series, stage):
+    """Step of the first row of `stage` in a series.csv."""
+    lines = series.read_text().splitlines()
+    column = lines[0].split(",").index("stage")
+    return next(int(row.split(",")[0]) for row in lines[1:] if row.split(",")[column] == stage)
+
+
+def test_volume_mode_sigkill_then_resume_is_bitwise_identical(volume_reference, tmp_path):
+    """The whole pipeline with constant-volume bridges: killed in the triaxial stage (its law
+    states hold each bridge's volume and curve), resumed, same state and series."""
+    assert summary(volume_reference)["capillary_mode"] == "volume"
+    out = tmp_path / "cut-volume"
+    proc = start(out, VOLUME_SCENARIO)
+    shearing = first_step_of(volume_reference / "series.csv", "triaxial")
+    wait_for_checkpoints(out, proc, shearing // 2000 + 2)
+    proc.send_signal(signal.SIGKILL)
+    proc.wait()
+    newest = sorted(out.glob("checkpoint_*.pndl"))[-1]
+    assert int(newest.stem.split("_")[1]) > shearing, "killed in the triaxial stage"
+    r = cli("run", "--resume", out, "--quiet", "--no-figures", "--threads", "1")
+    assert r.returncode == 0, r.stderr
+    assert summary(out)["state_hash"] == summary(volume_reference)["state_hash"]
+    assert summary(out)["steps"] == summary(volume_reference)["steps"]
+    assert (out / "series.csv").read_text() == (volume_reference / "series.csv").read_text()
 
 
 def test_sigint_writes_a_checkpoint_and_resume_continues(reference, tmp_path):
