@@ -3,6 +3,7 @@
 // slot and applies creations and ruptures serially in pair order, so the law-state pool, the
 // slots and every force come out the same whatever the split of the pairs.
 #include "capillary/capillary_pass.hpp"
+#include "io/packing_file.hpp"
 #include "io/run_state.hpp"
 #include "run/dem_runner.hpp"
 
@@ -21,9 +22,9 @@ namespace {
 
 /// 150 spheres, closed-form bridges, a short shear (the pytest suite's small scenario). In
 /// a dense sample sheared 0.6 % bridges at contact hardly ever break; bridges created at
-/// wetting across gaps up to 3 um, at a suction (100 kPa) that makes them short-ranged, do:
-/// measured, 298 bridges at wetting, 13 more on new contacts and 6 ruptures at suction, 366,
-/// 3 and 10 with constant volumes.
+/// wetting across gaps up to 3 um, at a suction (100 kPa) that makes them short-ranged, do.
+/// Measured from the grown sample: 301 bridges by the end of wetting, 3 more on new contacts
+/// while shearing and 6 ruptures at suction; 363, 1 and 7 at constant volumes.
 io::Parameters small_wet_run(const std::string& mode) {
     io::Parameters p(io::dem_fields());
     for (const char* s :
@@ -33,6 +34,24 @@ io::Parameters small_wet_run(const std::string& mode) {
         p.apply_set(s);
     p.apply_set("capillary.mode=\"" + mode + "\"");
     return p;
+}
+
+/// The sample after its radius growth (one thread; the dry steps are Threads.*'s), as a
+/// packing file: the runs compared start from it and spend their steps on the wet stages.
+const fs::path& grown_sample() {
+    static const fs::path path = [] {
+        const fs::path d = fs::temp_directory_path() / "pendular-test-wet-threads-growth";
+        fs::remove_all(d);
+        DemRunnerOptions o;
+        o.threads = 1;
+        DemRunner run(small_wet_run("suction"), d, o);
+        run.advance(1);
+        EXPECT_EQ(run.stage_name(), "friction");
+        const fs::path file = d / "grown.txt";
+        io::write_packing(file.string(), run.simulation().particles, run.simulation().walls);
+        return file;
+    }();
+    return path;
 }
 
 const capillary::BridgePass& bridges_of(const Simulation& sim) {
@@ -52,7 +71,9 @@ WetRun run_on(int threads, const std::string& mode) {
     fs::remove_all(d);
     DemRunnerOptions o;
     o.threads = threads;
-    WetRun w{std::make_unique<DemRunner>(small_wet_run(mode), d, o)};
+    io::Parameters params = small_wet_run(mode);
+    params.apply_set("sample.packing_file=\"" + grown_sample().string() + "\"");
+    WetRun w{std::make_unique<DemRunner>(params, d, o)};
     DemRunner& run = *w.runner;
     while (run.stage_name() != "wetting") run.advance(run.cursor().stage + 1);
     run.advance(SIZE_MAX, 1);
