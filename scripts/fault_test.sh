@@ -4,12 +4,13 @@
 #   bash scripts/fault_test.sh [BUILD_DIR]            (default build)
 # Suction mode with the exact (table-backed Laplace-Young) bridges, on 2 threads: one
 # reference run, then FAULT_KILLS (10) runs killed and resumed; then one volume-mode run the
-# same way. Every fourth kill waits for a checkpoint being written (its .tmp file) instead
+# same way, with an empty table cache. Every fourth kill waits for a checkpoint being written (its .tmp file) instead
 # of a delay. Checkpoints come every 500 steps and every second of wall time, so resumes
 # start from steps that depend on the machine's speed. The kill delays are fractions of the
 # reference's duration drawn from bash's RANDOM seeded with FAULT_SEED (1): the same
 # fractions each time, not the same steps.
-# Exits 1 on any mismatch; the last line says PASS or FAIL.
+# Exits 1 on any mismatch; the last line says PASS or FAIL. The runs go in a temporary folder
+# under BUILD_DIR (or FAULT_WORK_DIR), removed at the end.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bin=${1:-build}/apps/pendular/pendular
