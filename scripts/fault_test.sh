@@ -4,7 +4,8 @@
 #   bash scripts/fault_test.sh [BUILD_DIR]            (default build)
 # Suction mode with the exact (table-backed Laplace-Young) bridges, on 2 threads: one
 # reference run, then FAULT_KILLS (10) runs killed and resumed; then one volume-mode run the
-# same way, with an empty table cache. Every fourth kill waits for a checkpoint being written (its .tmp file) instead
+# same way, with an empty table cache; then one suction run resumed on 1 thread instead of 2.
+# Every fourth kill waits for a checkpoint being written (its .tmp file) instead
 # of a delay. Checkpoints come every 500 steps and every second of wall time, so resumes
 # start from steps that depend on the machine's speed. The kill delays are fractions of the
 # reference's duration drawn from bash's RANDOM seeded with FAULT_SEED (1): the same
@@ -27,6 +28,8 @@ export PENDULAR_CACHE_DIR="$work/cache"
 # results do not depend on it).
 export OMP_WAIT_POLICY=${OMP_WAIT_POLICY:-passive}
 threads=(--threads 2)
+resume_threads=(--threads 2)
+note=""
 scenario=(--set sample.spheres=800 --set protocol.final_axial_strain=0.006
           --set capillary.model='"exact"' --set output.fabric_strains=[]
           --set output.checkpoint.every=500 --set output.checkpoint.seconds=1)
@@ -94,7 +97,8 @@ trial() {
         --set capillary.mode="\"$mode\"" -o "$out" >/dev/null 2>"$out.stderr" &
       log+=" start;"
     else
-      "$bin" run --resume "$out" "${flags[@]}" "${threads[@]}" >/dev/null 2>"$out.stderr" &
+      "$bin" run --resume "$out" "${flags[@]}" "${resume_threads[@]}" >/dev/null \
+        2>"$out.stderr" &
       log+=" resume at $(step_of "$ckpt");"
     fi
     pid=$!
@@ -147,7 +151,7 @@ trial() {
   elif ! cmp -s "$out/series.csv" "${ref_dir[$mode]}/series.csv"; then
     verdict="FAIL (series.csv differs)"
   fi
-  echo "fault_test: $mode run $k:$log $verdict in $(secs $(($(now_ms) - t0))) s"
+  echo "fault_test: $mode run $k$note:$log $verdict in $(secs $(($(now_ms) - t0))) s"
   [[ $verdict == PASS ]]
 }
 
@@ -160,6 +164,11 @@ reference volume
 # With a cache of its own, empty: its first attempt builds the tables again, and the kill may
 # land while they are built or written to the cache.
 PENDULAR_CACHE_DIR="$work/cold-cache" tally trial volume 1
+# Resumed on another thread count than it was started and checkpointed with (docs/usage.md:
+# the result does not depend on it).
+resume_threads=(--threads 1)
+note=" (resumed on 1 thread)"
+tally trial suction "$((kills + 1))"
 if ((passed == total)); then
   echo "fault_test: PASS ($passed/$total killed runs resumed into the reference state)"
   exit 0
