@@ -64,7 +64,7 @@ struct WetRun {
     long created_at_wetting = 0; ///< bridges formed by the wetting stage's first step
 };
 
-/// The whole run (every stage) on `threads` threads, in a folder of its own.
+/// The run from the grown sample to its end on `threads` threads, in a folder of its own.
 WetRun run_on(int threads, const std::string& mode) {
     const fs::path d = fs::temp_directory_path() /
                        ("pendular-test-wet-threads-" + mode + "-" + std::to_string(threads));
