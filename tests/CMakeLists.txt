@@ -46,6 +46,8 @@ pendular_test(test_threads consistency PROCESSORS 2 LIBS pendular_run
               SOURCES consistency/test_threads.cpp)
 pendular_test(test_reference_contact_pass consistency PROCESSORS 2 LIBS pendular_io
               SOURCES consistency/test_reference_contact_pass.cpp)
+pendular_test(test_wet_threads consistency PROCESSORS 2 LIBS pendular_run
+              SOURCES consistency/test_wet_threads.cpp)
 pendular_test(test_dem_collision validation LIBS pendular_io
               SOURCES validation/test_dem_collision.cpp)
 pendular_test(test_fabric unit LIBS pendular_analysis SOURCES unit/test_fabric.cpp)
@@ -91,6 +93,8 @@ add_dependencies(test_model_cli pendular)
 
 # ---- usability: checkpoints, CLI, Python ----
 pendular_test(test_checkpoint consistency LIBS pendular_run SOURCES unit/test_checkpoint.cpp)
+pendular_test(test_resume_threads consistency PROCESSORS 2 LIBS pendular_run
+              SOURCES consistency/test_resume_threads.cpp)
 pendular_test(test_output_errors unit LIBS pendular_run SOURCES unit/test_output_errors.cpp)
 if(PENDULAR_BUILD_PYTHON)
   # pytest: the module (tests/python), ParaView files, SIGKILL/SIGINT restarts of the CLI.
