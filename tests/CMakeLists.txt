@@ -68,6 +68,7 @@ pendular_test(test_capillary_table_threads consistency PROCESSORS 2 LIBS pendula
 pendular_test(test_bridge_cli unit LIBS pendular_capillary nlohmann_json::nlohmann_json
               SOURCES unit/test_bridge_cli.cpp)
 add_dependencies(test_bridge_cli pendular)
+pendular_test(test_bridge_args unit LIBS pendular_bridge_args SOURCES unit/test_bridge_args.cpp)
 pendular_test(test_bridge_limits validation LIBS pendular_capillary
               SOURCES validation/test_bridge_limits.cpp)
 

@@ -1,11 +1,10 @@
 /// `pendular bridge` (one bridge state as JSON) and `pendular bridge-curve` (force-gap and
 /// volume-gap curves at a given suction, CSV + PNG like the paper's figure 2).
+#include "bridge_args.hpp"
 #include "capillary/bridge_model_registry.hpp"
 #include "capillary/laplace_young_solver.hpp"
-#include "capillary/limits.hpp"
 #include "commands.hpp"
 #include "core/error.hpp"
-#include "core/math.hpp"
 #include "python_figure.hpp"
 
 #include <cmath>
@@ -20,57 +19,6 @@
 namespace pendular::cli {
 using namespace pendular::core;
 namespace {
-
-struct BridgeArgs {
-    double r1 = std::numeric_limits<double>::quiet_NaN();
-    double r2 = std::numeric_limits<double>::quiet_NaN();
-    double gap = std::numeric_limits<double>::quiet_NaN();
-    double suction = 0;
-    double gamma = 0.073;
-    double theta = 0;
-    double volume = 0;
-    std::string model = "exact";
-    std::string branch = "stable";
-};
-
-void add_common(CLI::App* sub, BridgeArgs& a) {
-    sub->add_option("--r1", a.r1, "radius of one sphere, m")->required();
-    sub->add_option("--r2", a.r2, "radius of the other sphere, m")->required();
-    sub->add_option("--suction", a.suction, "suction du = ua - uw, Pa (> 0)");
-    sub->add_option("--gamma", a.gamma, "surface tension, N/m")->capture_default_str();
-    sub->add_option("--theta", a.theta,
-                    fmt::format("contact angle, deg, [0, {:g}]", capillary::contact_angle_max_deg))
-        ->capture_default_str();
-    sub->add_option("--model", a.model, "exact | toroidal | willett | rabinovich")
-        ->capture_default_str();
-}
-
-capillary::BridgeQuery to_query(const BridgeArgs& a) {
-    capillary::BridgeQuery q;
-    q.r1 = a.r1;
-    q.r2 = a.r2;
-    q.gap = a.gap;
-    q.suction = a.suction;
-    q.gamma = a.gamma;
-    capillary::require_contact_angle("theta", a.theta);
-    q.theta = deg_to_rad(a.theta);
-    q.volume = a.volume;
-    if (a.branch == "stable")
-        q.branch = capillary::Branch::stable;
-    else if (a.branch == "unstable")
-        q.branch = capillary::Branch::unstable;
-    else
-        throw InputError("branch", "must be \"stable\" or \"unstable\", got \"" + a.branch + "\"");
-    if (q.branch == capillary::Branch::unstable && (a.model != "exact" || a.volume != 0))
-        throw InputError("branch", "the unstable branch is available for --model exact under "
-                                   "suction control only");
-    if (a.volume == 0 && !(a.suction > 0) && !std::isnan(a.suction))
-        throw InputError("suction", fmt::format("give --suction DU > 0 (Pa), or --volume V > 0 "
-                                                "(m^3) for a volume-controlled bridge; got "
-                                                "suction {}",
-                                                a.suction));
-    return q;
-}
 
 nlohmann::json to_json(const capillary::BridgeState& s, const BridgeArgs& a) {
     nlohmann::json j;
@@ -104,13 +52,7 @@ Runner register_bridge(CLI::App& app) {
     auto* sub = app.add_subcommand("bridge", "One pendular liquid bridge between two spheres "
                                              "(JSON on stdout, SI units, angles in degrees)");
     auto a = std::make_shared<BridgeArgs>();
-    add_common(sub, *a);
-    sub->add_option("--gap", a->gap, "surface gap D, m (negative = overlap: state at D = 0)")
-        ->required();
-    sub->add_option("--volume", a->volume,
-                    "liquid volume, m^3: volume-controlled bridge (the suction is an output)");
-    sub->add_option("--branch", a->branch, "stable | unstable (exact, suction control)")
-        ->capture_default_str();
+    add_bridge_options(sub, *a);
     return [a] {
         const capillary::BridgeState s = capillary::solve_bridge(a->model, to_query(*a));
         std::cout << to_json(s, *a).dump(2) << "\n";
@@ -125,7 +67,7 @@ Runner register_bridge_curve(CLI::App& app) {
     auto points = std::make_shared<int>(120);
     auto outdir = std::make_shared<std::string>(".");
     auto compare = std::make_shared<bool>(false);
-    add_common(sub, *a);
+    add_common_bridge_options(sub, *a);
     sub->add_option("--points", *points, "number of gaps from 0 to D_rupture")
         ->capture_default_str();
     sub->add_option("-o,--outdir", *outdir, "output folder (bridge_curve.csv, bridge_curve.png)")

@@ -255,7 +255,7 @@ const BridgeModelRow& find_bridge_model(std::string_view name, const std::string
                                         name));
 }
 
-BridgeState solve_bridge(const std::string& model, BridgeQuery q) {
+const BridgeModelRow& validate_bridge_query(const std::string& model, BridgeQuery& q) {
     const BridgeModelRow& row = find_bridge_model(model, "model");
     require_positive("r1", q.r1, "m");
     require_positive("r2", q.r2, "m");
@@ -270,6 +270,11 @@ BridgeState solve_bridge(const std::string& model, BridgeQuery q) {
         require_positive("volume", q.volume, "m^3");
     else
         require_positive("suction", q.suction, "Pa");
+    return row;
+}
+
+BridgeState solve_bridge(const std::string& model, BridgeQuery q) {
+    const BridgeModelRow& row = validate_bridge_query(model, q);
     BridgeState s = row.solve(q);
     if (s.exists && s.lian_rupture_distance == 0)
         s.lian_rupture_distance = lian_rupture_distance(s.volume, q.theta);

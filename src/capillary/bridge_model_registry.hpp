@@ -75,8 +75,12 @@ const BridgeModelRow& find_bridge_model(std::string_view name,
 
 /// Validates q (InputError naming r1, r2, gap, suction, gamma, theta, volume and the range;
 /// theta against the solver's domain, the user range being checked where users enter it: see
-/// limits.hpp), orders the radii, and solves it with the named model. Volume control with a gap
-/// past the rupture distance is an error (the bridge cannot be at that gap with that volume).
+/// limits.hpp) and orders its radii (r1 <= r2); returns the named model's row. The checks
+/// solve_bridge makes before solving, callable without the solve (the CLI fuzz target).
+const BridgeModelRow& validate_bridge_query(const std::string& model, BridgeQuery& q);
+
+/// validate_bridge_query, then the solve with the named model. Volume control with a gap past
+/// the rupture distance is an error (the bridge cannot be at that gap with that volume).
 BridgeState solve_bridge(const std::string& model, BridgeQuery q);
 
 } // namespace pendular::capillary
