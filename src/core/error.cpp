@@ -8,8 +8,33 @@
 
 namespace pendular::core {
 
+namespace {
+/// `text` with its control characters escaped (\n, \r, \t, \xHH): an InputError's message is
+/// one line, even when it quotes what the user wrote (a TOML key or value, an argument, the
+/// text a TOML syntax error points at), so that the CLI's "pendular: error: ..." stays one line.
+std::string one_line(const std::string& text) {
+    std::string out;
+    out.reserve(text.size());
+    for (const char c : text) {
+        const auto u = static_cast<unsigned char>(c);
+        if (c == '\n')
+            out += "\\n";
+        else if (c == '\r')
+            out += "\\r";
+        else if (c == '\t')
+            out += "\\t";
+        else if (u < 0x20 || u == 0x7f)
+            out += fmt::format("\\x{:02x}", u);
+        else
+            out += c;
+    }
+    return out;
+}
+} // namespace
+
 InputError::InputError(std::string field, const std::string& message)
-    : std::runtime_error(fmt::format("{}: {}", field, message)), field_(std::move(field)) {}
+    : std::runtime_error(one_line(fmt::format("{}: {}", field, message))),
+      field_(std::move(field)) {}
 
 OutputError::OutputError(std::string path, const std::string& reason)
     : std::runtime_error(fmt::format("cannot write {}: {}", path, reason)), path_(std::move(path)),

@@ -96,6 +96,25 @@ TEST(Parameters, RejectsWrongTypeAndBadChoice) {
     EXPECT_NE(m.find("outside the allowed range"), std::string::npos) << m;
 }
 
+// Found by the fuzzer (tests/fuzz): a message that quotes what the user wrote took its line
+// breaks along (toml++ quotes the text it stopped at; a quoted TOML key or a string value may
+// hold \n or \r), so "pendular: error: ..." ran over several lines. They come escaped.
+TEST(Parameters, MessagesQuotingTheInputStayOneLine) {
+    Parameters p(specs());
+    auto m = message_of([&] { p.load_string("[sample]\nspheres = 3\nb = tru\n"); });
+    EXPECT_NE(m.find("line 3"), std::string::npos) << m;
+    EXPECT_NE(m.find("tru\\n"), std::string::npos) << "the newline it saw, escaped: " << m;
+    m = message_of([&] { p.load_string("[sample]\n\"sph\\r\\neres\" = 3\n"); });
+    EXPECT_NE(m.find("sample.sph\\r\\neres: unknown key"), std::string::npos) << m;
+    m = message_of([&] { p.load_string("[capillary]\nmode = \"dr\\ty\\u0001\"\n"); });
+    EXPECT_NE(m.find("\"dr\\ty\\x01\" is not allowed"), std::string::npos) << m;
+    m = message_of([&] { p.apply_set("capillary.mode=we\rt"); });
+    EXPECT_NE(m.find("capillary.mode"), std::string::npos) << m;
+    for (const std::string& text :
+         {m, message_of([&] { p.load_string("[sample]\nspheres = 3\nb = tru\n"); })})
+        EXPECT_EQ(text.find_first_of("\n\r"), std::string::npos) << text;
+}
+
 TEST(Parameters, TableOrNameAndRoundTrip) {
     Parameters p(specs());
     EXPECT_EQ(p.table_name("sample.grading"), "log-uniform");
