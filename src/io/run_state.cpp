@@ -1,5 +1,6 @@
 #include "io/run_state.hpp"
 
+#include <algorithm>
 #include <fmt/format.h>
 
 namespace pendular::io {
@@ -23,6 +24,47 @@ template <class F> void for_pair_arrays(ContactTable& t, F&& f) {
     f(t.i), f(t.j), f(t.normal), f(t.gap), f(t.shear), f(t.bridge), f(t.bridge_volume);
     f(t.rupture_gap), f(t.f_cap_contact), f(t.bridge_slot), f(t.f_cap), f(t.load), f(t.csr_offset);
     f(t.csr_contact);
+}
+
+/// Refuses a state whose arrays disagree with each other (sizes, sphere and pair indices, the
+/// CSR index): a checkpoint damaged before its checksum was computed, or edited by hand. The
+/// steps index every one of them unchecked, so such a state would read out of bounds.
+void check_consistent(const Simulation& sim, const std::string& what) {
+    auto bad = [&](const std::string& why) {
+        return InputError("--resume", what + ": damaged checkpoint (" + why + ")");
+    };
+    const ParticleStore& p = sim.particles;
+    const std::size_t n = p.size();
+    for (std::size_t size : {p.v.size(), p.w.size(), p.f.size(), p.torque.size(), p.radius.size(),
+                             p.mass.size(), p.inv_mass.size(), p.inv_inertia.size()})
+        if (size != n) throw bad("particle arrays of different sizes");
+    if (!sim.mass_scale.empty() && sim.mass_scale.size() != n)
+        throw bad("mass scaling of another sphere count");
+    const ContactTable& t = sim.pairs;
+    const std::size_t m = t.size();
+    for (std::size_t size :
+         {t.j.size(), t.normal.size(), t.gap.size(), t.shear.size(), t.bridge.size(),
+          t.bridge_volume.size(), t.rupture_gap.size(), t.f_cap_contact.size(),
+          t.bridge_slot.size(), t.f_cap.size(), t.load.size()})
+        if (size != m) throw bad("pair arrays of different sizes");
+    for (std::size_t c = 0; c < m; ++c)
+        if (!(t.i[c] < t.j[c] && t.j[c] < n)) throw bad(fmt::format("pair {}'s spheres", c));
+    // No index at all before the first neighbour build (a run stopped before its first step).
+    const bool no_index = t.csr_offset.empty() && t.csr_contact.empty() && m == 0;
+    if (!no_index &&
+        (t.csr_offset.size() != n + 1 || t.csr_offset.front() != 0 ||
+         t.csr_offset.back() != t.csr_contact.size() || t.csr_contact.size() != 2 * m ||
+         !std::is_sorted(t.csr_offset.begin(), t.csr_offset.end())))
+        throw bad("pair index of each sphere");
+    for (std::uint32_t entry : t.csr_contact)
+        if (ContactTable::csr_pair(entry) >= m) throw bad("pair index of each sphere");
+    const WallContacts& w = sim.wall_contacts;
+    if (w.wall.size() != w.size() || w.force.size() != w.size() || w.overlap.size() != w.size())
+        throw bad("wall contact arrays of different sizes");
+    for (std::size_t k = 0; k < w.size(); ++k)
+        if (w.sphere[k] >= n || w.wall[k] >= WallSet::count ||
+            (k > 0 && w.sphere[k] < w.sphere[k - 1]))
+            throw bad(fmt::format("wall contact {}", k));
 }
 
 } // namespace
@@ -96,13 +138,14 @@ void load_run_state(ArchiveReader& a, Simulation& sim, Protocol& protocol, Proto
     a.get(sim.walls);
     a.expect(tag_pairs, "pairs");
     for_pair_arrays(sim.pairs, get);
-    sim.pairs.index_pair_ranges();
     sim.pairs.loads_current = true; // saved by save_run_state, which requires them current
     a.get(sim.pairs.generation);
     a.get_vector(sim.wall_contacts.sphere);
     a.get_vector(sim.wall_contacts.wall);
     a.get_vector(sim.wall_contacts.force);
     a.get_vector(sim.wall_contacts.overlap);
+    check_consistent(sim, a.what());
+    sim.pairs.index_pair_ranges();
     sim.neighbors.load(a);
     sim.contact->configure(a.get<ContactParams>());
     a.get(sim.servo);

@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <gtest/gtest.h>
 #include <sstream>
 
@@ -200,5 +201,55 @@ TEST(Checkpoint, NoCheckpointIsAClearError) {
         FAIL();
     } catch (const InputError& e) {
         EXPECT_NE(std::string(e.what()).find("no checkpoint"), std::string::npos);
+    }
+}
+
+// A checkpoint whose arrays disagree (damaged before its checksum was computed, or edited) is
+// refused, naming what disagrees; the pair index was read unchecked before (a CSR offset past
+// the end read out of bounds while loading, and the steps index every array unchecked).
+TEST(Checkpoint, InconsistentStateIsRefusedNamingWhat) {
+    io::Parameters params(io::dem_fields());
+    for (const char* s :
+         {"sample.spheres=24", "capillary.mode=\"dry\"", "output.fabric_strains=[]"})
+        params.apply_set(s);
+    run::DemRunner run(params, fresh_dir("ckpt-inconsistent"));
+    run.advance(SIZE_MAX, 40);
+    ASSERT_GT(run.simulation().pairs.size(), 0u);
+    const std::uint32_t n = std::uint32_t(run.simulation().particles.size());
+    const std::uint32_t m = std::uint32_t(run.simulation().pairs.size());
+    const std::pair<std::function<void(Simulation&)>, std::string> damages[] = {
+        {[](Simulation& s) { s.pairs.csr_offset.back() += 7; }, "pair index of each sphere"},
+        {[&](Simulation& s) { s.pairs.csr_contact.front() = 2 * m + 1; },
+         "pair index of each sphere"},
+        {[&](Simulation& s) { s.pairs.j.front() = n; }, "pair 0's spheres"},
+        {[](Simulation& s) { s.pairs.gap.pop_back(); }, "pair arrays of different sizes"},
+        {[](Simulation& s) { s.particles.radius.pop_back(); }, "particle arrays"},
+        {[&](Simulation& s) {
+             s.wall_contacts.sphere.push_back(n);
+             s.wall_contacts.wall.push_back(0);
+             s.wall_contacts.force.push_back(0);
+             s.wall_contacts.overlap.push_back(0);
+         },
+         "wall contact"},
+    };
+    for (const auto& [damage, expected] : damages) {
+        Simulation& sim = run.simulation();
+        const ContactTable pairs = sim.pairs;
+        const ParticleStore particles = sim.particles;
+        const WallContacts walls = sim.wall_contacts;
+        damage(sim);
+        ArchiveWriter a;
+        save_run_state(a, sim, run.protocol(), run.cursor());
+        sim.pairs = pairs, sim.particles = particles, sim.wall_contacts = walls;
+        Simulation fresh = build_simulation(run.config());
+        Protocol protocol = build_protocol(run.config());
+        ProtocolCursor cursor;
+        ArchiveReader r(a.buffer().data(), a.buffer().size(), "damaged");
+        try {
+            load_run_state(r, fresh, protocol, cursor);
+            ADD_FAILURE() << "accepted a state with damaged " << expected;
+        } catch (const InputError& e) {
+            EXPECT_NE(std::string(e.what()).find(expected), std::string::npos) << e.what();
+        }
     }
 }
