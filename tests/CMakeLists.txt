@@ -107,6 +107,9 @@ add_test(NAME package_install
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/package/run_package_test.cmake)
 set_tests_properties(package_install PROPERTIES LABELS package TIMEOUT 300)
 
+# ---- fuzzing: every input parser under mutated inputs (tests/fuzz) ----
+add_subdirectory(fuzz)
+
 # ---- style: formatting checked by clang-format ----
 find_program(CLANG_FORMAT clang-format)
 if(CLANG_FORMAT)
