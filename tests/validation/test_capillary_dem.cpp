@@ -11,6 +11,7 @@
 #include "run/experiment.hpp"
 #include "support/dem_fixtures.hpp"
 
+#include <chrono>
 #include <gtest/gtest.h>
 
 using namespace pendular;
@@ -224,6 +225,33 @@ TEST(CapillaryDem, SuctionOutsidePendularRangeIsRejected) {
     }
     c.suction = 1e4; // the paper's value is inside
     EXPECT_NO_THROW((void)build_protocol(c));
+}
+
+// Found by the fuzzer (tests/fuzz): a tiny suction (4.9e-324 Pa, a valid number) took 15 s to
+// refuse under the sanitizers: the search for the pendular range's lower end climbed from it by
+// factors of 4, 570 steps of three exact bridge solves. The search starts at 1 Pa and stops at
+// 1e-6 relative: the same range as from a suction just below it, in about 40 steps.
+TEST(CapillaryDem, TinySuctionIsRefusedQuicklyWithTheSameRange) {
+    DemConfig c = io::default_dem_config();
+    c.capillary_mode = "suction";
+    auto message = [&](double suction) {
+        c.suction = suction;
+        try {
+            (void)build_protocol(c);
+        } catch (const InputError& e) {
+            const std::string m = e.what();
+            return m.substr(m.find("allowed range"));
+        }
+        return std::string("accepted");
+    };
+    const auto t0 = std::chrono::steady_clock::now();
+    const std::string tiny = message(4.9e-324);
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    EXPECT_EQ(tiny, message(50.0));
+    // 570 steps took 15 s under ASan and UBSan, 40 take under a second: 5 s leaves room for a
+    // loaded machine and still fails the former search.
+    EXPECT_LT(seconds, 5.0);
 }
 
 // Newton's third law for the capillary pass: in a random cluster of 20 bridged spheres, the
