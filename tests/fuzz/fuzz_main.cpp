@@ -6,6 +6,7 @@
 ///
 ///   pendular_fuzz [--target NAME]... [--runs N] [--seed S] [--corpus DIR] [--findings DIR]
 ///                 [--slow-ms MS] [--verbose] [--replay FILE...]
+/// --replay runs the given files (every argument after it) through one target instead.
 /// N defaults to $FUZZ_RUNS, else 1000; the targets are scenario, packing, checkpoint and
 /// bridge_args (all by default).
 #include "fuzz_target.hpp"
@@ -270,6 +271,9 @@ int main(int argc, char** argv) {
         Fuzzer fuzzer(*target, o);
         Counts c;
         if (!o.replay.empty()) {
+            // The seeds are not run, but a target may need what making them left (the
+            // checkpoint target's series.csv).
+            target->generated_seeds();
             const auto t0 = std::chrono::steady_clock::now();
             for (std::size_t k = 0; k < o.replay.size(); ++k)
                 fuzzer.run_one(read_file(o.replay[k]), long(k));
