@@ -74,6 +74,7 @@ pendular_test(test_capillary_table_threads consistency PROCESSORS 2 LIBS pendula
 pendular_test(test_bridge_cli unit LIBS pendular_capillary nlohmann_json::nlohmann_json
               SOURCES unit/test_bridge_cli.cpp)
 add_dependencies(test_bridge_cli pendular)
+pendular_test(test_bridge_args unit LIBS pendular_bridge_args SOURCES unit/test_bridge_args.cpp)
 pendular_test(test_bridge_limits validation LIBS pendular_capillary
               SOURCES validation/test_bridge_limits.cpp)
 
@@ -113,6 +114,9 @@ add_test(NAME package_install
                  -DWORK_DIR=${PROJECT_BINARY_DIR}/package-test
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/package/run_package_test.cmake)
 set_tests_properties(package_install PROPERTIES LABELS package TIMEOUT 300)
+
+# ---- fuzzing: every input parser under mutated inputs (tests/fuzz) ----
+add_subdirectory(fuzz)
 
 # ---- style: formatting checked by clang-format ----
 find_program(CLANG_FORMAT clang-format)
