@@ -395,6 +395,7 @@ may reallocate them); `branches` and `contact_forces` are computed copies.)doc")
                 d["p"] = rec.p;
                 d["alpha"] = rec.alpha;
                 d["additivity_error"] = rec.additivity_error;
+                if (!r.sim().track_energy) return d;
                 const EnergyBalance& e = rec.energy;
                 d["E_kinetic"] = e.kinetic;
                 d["E_elastic"] = e.elastic;
@@ -405,8 +406,8 @@ may reallocate them); `branches` and `contact_forces` are computed copies.)doc")
                 d["energy_residual"] = e.residual();
                 return d;
             },
-            "deviator, mean stress, capillary anisotropy, additivity error and energy balance "
-            "terms (J) of the state");
+            "deviator, mean stress, capillary anisotropy and additivity error of the state, and "
+            "with output.energy the energy balance terms (J)");
 
     m.def(
         "solve_bridge",

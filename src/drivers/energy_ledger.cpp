@@ -38,19 +38,28 @@ void account_step(EnergyLedger& ledger, const ParticleStore& p, const ContactTab
         block_power[b] = sum;
     }
     double damping_power_sum = 0.0;
-    for (const double w : block_power) damping_power_sum += w;
+    for (const double pw : block_power) damping_power_sum += pw;
     ledger.damping_dissipation += dt * damping_power_sum;
 
     if (in.capillary) {
-        // The attraction -f_cap n on j and +f_cap n on i, central: no torque.
-        double power = 0.0;
-        for (std::size_t c = 0; c < pairs.size(); ++c) {
-            const double f = pairs.f_cap[c];
-            if (f == 0.0) continue;
-            const std::size_t i = pairs.i[c], j = pairs.j[c];
-            const Vec3 dv = 0.5 * (p.v[j] + in.v_before[j] - p.v[i] - in.v_before[i]);
-            power -= f * pairs.normal[c].dot(dv);
+        // The attraction -f_cap n on j and +f_cap n on i, central: no torque. Pairs by fixed
+        // blocks, in parallel, the blocks' sums in order.
+        const std::size_t n_pairs = pairs.size(), pair_blocks = (n_pairs + block - 1) / block;
+        block_power.assign(pair_blocks, 0.0);
+#pragma omp parallel for schedule(static)
+        for (std::size_t b = 0; b < pair_blocks; ++b) {
+            double sum = 0.0;
+            for (std::size_t c = b * block; c < std::min(n_pairs, (b + 1) * block); ++c) {
+                const double f = pairs.f_cap[c];
+                if (f == 0.0) continue;
+                const std::size_t i = pairs.i[c], j = pairs.j[c];
+                const Vec3 dv = 0.5 * (p.v[j] + in.v_before[j] - p.v[i] - in.v_before[i]);
+                sum -= f * pairs.normal[c].dot(dv);
+            }
+            block_power[b] = sum;
         }
+        double power = 0.0;
+        for (const double w : block_power) power += w;
         ledger.capillary_work += dt * power;
     }
 

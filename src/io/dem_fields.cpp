@@ -52,6 +52,7 @@ const std::vector<FieldSpec>& dem_fields() {
         {"output.every", T::Integer, "steps", std::int64_t{0}, 0, 1e12, false, {}, "series period; 0 = automatic (every 0.05 % axial strain while shearing)"},
         {"output.fabric_strains", T::RealList, "-", std::vector<double>{0, 0.03, 0.07, 0.15}, 0, 1, false, {}, "axial strains of the fabric snapshots"},
         {"output.packing_file", T::String, "-", std::string(""), 0, 0, false, {}, "write the prepared sample (x y z r per line) after preparation"},
+        {"output.energy", T::Boolean, "-", false, 0, 0, false, {}, "energy balance columns in series.csv (work, stored and dissipated energy, J); costs about half a dry step, a wet step's worth when wet"},
         {"output.vtk.every", T::Integer, "steps", std::int64_t{0}, 0, 1e12, false, {}, "ParaView output period (0 = off)"},
         {"output.checkpoint.every", T::Integer, "steps", std::int64_t{0}, 0, 1e12, false, {}, "checkpoint period (0 = automatic: every 50000 steps)"},
         {"output.checkpoint.seconds", T::Real, "s", 600.0, 0, 1e9, false, {}, "also checkpoint after this much wall time since the last one (0 = off)"},

@@ -73,6 +73,7 @@ OutputConfig to_output_config(const Parameters& p) {
     o.fabric_strains = p.real_list("output.fabric_strains");
     o.packing_file = p.string("output.packing_file");
     o.vtk_every = p.integer("output.vtk.every");
+    o.energy = p.boolean("output.energy");
     o.checkpoint_every = p.integer("output.checkpoint.every");
     o.checkpoint_seconds = p.real("output.checkpoint.seconds");
     o.checkpoint_keep = p.integer("output.checkpoint.keep");

@@ -19,6 +19,7 @@ struct OutputConfig {
     std::vector<double> fabric_strains; ///< axial strains of the fabric snapshots (-)
     std::string packing_file;           ///< write the prepared sample here ("" = no)
     long vtk_every{};                   ///< ParaView output period (steps; 0 = off)
+    bool energy{};                      ///< track the energy balance, its series columns
     long checkpoint_every{};            ///< checkpoint period (steps; 0 = automatic)
     double checkpoint_seconds{};        ///< wall-time checkpoint period (s; 0 = off)
     long checkpoint_keep{};             ///< checkpoints kept

@@ -10,57 +10,53 @@
 namespace pendular::io {
 using namespace pendular::core;
 
-const std::vector<std::string>& series_columns() {
-    static const std::vector<std::string> columns = {"step",
-                                                     "time",
-                                                     "stage",
-                                                     "eps_axial",
-                                                     "eps_vol",
-                                                     "porosity",
-                                                     "coordination",
-                                                     "n_contacts",
-                                                     "n_wall_contacts",
-                                                     "n_menisci",
-                                                     "water_volume",
-                                                     "saturation",
-                                                     "unbalanced",
-                                                     "wall_xx",
-                                                     "wall_yy",
-                                                     "wall_zz",
-                                                     "cont_xx",
-                                                     "cont_yy",
-                                                     "cont_zz",
-                                                     "cont_xy",
-                                                     "cont_xz",
-                                                     "cont_yz",
-                                                     "cont_s1",
-                                                     "cont_s2",
-                                                     "cont_s3",
-                                                     "cont_pairs_xx",
-                                                     "cont_pairs_yy",
-                                                     "cont_pairs_zz",
-                                                     "cap_xx",
-                                                     "cap_yy",
-                                                     "cap_zz",
-                                                     "cap_xy",
-                                                     "cap_xz",
-                                                     "cap_yz",
-                                                     "cap_s1",
-                                                     "cap_s2",
-                                                     "alpha",
-                                                     "q",
-                                                     "p",
-                                                     "additivity_xx",
-                                                     "additivity_yy",
-                                                     "additivity_zz",
-                                                     "additivity_error",
-                                                     "E_kinetic",
-                                                     "E_elastic",
-                                                     "W_boundary",
-                                                     "W_capillary",
-                                                     "D_friction",
-                                                     "D_damping",
-                                                     "energy_residual"};
+std::vector<std::string> series_columns(bool energy) {
+    std::vector<std::string> columns = {"step",
+                                        "time",
+                                        "stage",
+                                        "eps_axial",
+                                        "eps_vol",
+                                        "porosity",
+                                        "coordination",
+                                        "n_contacts",
+                                        "n_wall_contacts",
+                                        "n_menisci",
+                                        "water_volume",
+                                        "saturation",
+                                        "unbalanced",
+                                        "wall_xx",
+                                        "wall_yy",
+                                        "wall_zz",
+                                        "cont_xx",
+                                        "cont_yy",
+                                        "cont_zz",
+                                        "cont_xy",
+                                        "cont_xz",
+                                        "cont_yz",
+                                        "cont_s1",
+                                        "cont_s2",
+                                        "cont_s3",
+                                        "cont_pairs_xx",
+                                        "cont_pairs_yy",
+                                        "cont_pairs_zz",
+                                        "cap_xx",
+                                        "cap_yy",
+                                        "cap_zz",
+                                        "cap_xy",
+                                        "cap_xz",
+                                        "cap_yz",
+                                        "cap_s1",
+                                        "cap_s2",
+                                        "alpha",
+                                        "q",
+                                        "p",
+                                        "additivity_xx",
+                                        "additivity_yy",
+                                        "additivity_zz",
+                                        "additivity_error"};
+    if (energy)
+        columns.insert(columns.end(), {"E_kinetic", "E_elastic", "W_boundary", "W_capillary",
+                                       "D_friction", "D_damping", "energy_residual"});
     return columns;
 }
 
@@ -88,12 +84,13 @@ void truncate_series(const std::string& path, long rows) {
     std::filesystem::rename(tmp, path);
 }
 
-SeriesWriter::SeriesWriter(const std::string& path, bool append, long rows)
-    : path_(path), out_(path, append ? std::ios::app : std::ios::trunc), rows_(append ? rows : 0) {
+SeriesWriter::SeriesWriter(const std::string& path, bool energy, bool append, long rows)
+    : path_(path), out_(path, append ? std::ios::app : std::ios::trunc), energy_(energy),
+      rows_(append ? rows : 0) {
     if (!out_) throw OutputError(path, std::strerror(errno));
     if (!append) {
         std::string header;
-        for (const auto& c : series_columns()) header += (header.empty() ? "" : ",") + c;
+        for (const auto& c : series_columns(energy_)) header += (header.empty() ? "" : ",") + c;
         out_ << header << "\n";
         require_written(out_, path_);
     }
@@ -118,11 +115,14 @@ void SeriesWriter::write(const Record& r) {
                         k(0, 1), k(0, 2), k(1, 2));
     out_ << fmt::format("{:.9g},{:.9g},{:.6g},{:.9g},{:.9g},", r.cap_axial, r.cap_lateral, r.alpha,
                         r.q, r.p);
-    out_ << fmt::format("{:.6g},{:.6g},{:.6g},{:.6g},", r.additivity[0], r.additivity[1],
+    out_ << fmt::format("{:.6g},{:.6g},{:.6g},{:.6g}", r.additivity[0], r.additivity[1],
                         r.additivity[2], r.additivity_error);
     const EnergyBalance& e = r.energy;
-    out_ << fmt::format("{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g}\n", e.kinetic, e.elastic,
-                        e.boundary_work, e.capillary_work, e.friction, e.damping, e.residual());
+    if (energy_)
+        out_ << fmt::format(",{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g}", e.kinetic,
+                            e.elastic, e.boundary_work, e.capillary_work, e.friction, e.damping,
+                            e.residual());
+    out_ << "\n";
     require_written(out_, path_); // a killed run keeps its rows; a full disk stops the run
     ++rows_;
 }

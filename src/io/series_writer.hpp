@@ -10,15 +10,17 @@
 namespace pendular::io {
 using namespace pendular::analysis;
 
-/// Column names of series.csv, in order.
-const std::vector<std::string>& series_columns();
+/// Column names of series.csv, in order; `energy`: with the energy balance's columns.
+std::vector<std::string> series_columns(bool energy = false);
 
 /// Writes records as CSV rows (flushes each row so a killed run keeps its series).
 class SeriesWriter {
 public:
     /// Opens `path`; `append` continues an existing file of `rows` rows without a new header.
-    /// Throws OutputError when the file cannot be opened or its header written.
-    explicit SeriesWriter(const std::string& path, bool append = false, long rows = 0);
+    /// `energy`: the energy balance's columns too. Throws OutputError when the file cannot be
+    /// opened or its header written.
+    explicit SeriesWriter(const std::string& path, bool energy = false, bool append = false,
+                          long rows = 0);
     /// Writes one row; throws OutputError (naming the file) when it cannot be written.
     void write(const Record& r);
     /// Rows written to the file (header excluded), including those before an append.
@@ -27,6 +29,7 @@ public:
 private:
     std::string path_;
     std::ofstream out_;
+    bool energy_ = false;
     long rows_ = 0;
 };
 

@@ -69,6 +69,7 @@ void DemRunner::setup(bool resume) {
     if (options_.threads > 0) omp_set_num_threads(options_.threads);
     threads_ = omp_get_max_threads();
     sim_ = build_simulation(config_);
+    sim_.track_energy = output_.energy;
     protocol_ = build_protocol(config_);
     control_ = make_run_control(config_);
     control_.record_every = control_.check_every;

@@ -24,7 +24,6 @@ Simulation build_simulation(const DemConfig& config) {
     contact.friction_angle = config.compaction_friction;
     sim.contact = make_contact_pass(config.contact_law, contact);
     sim.damping = config.damping;
-    sim.track_energy = true; // series.csv's energy balance columns
     auto& p = sim.particles;
     double r_mean = 0.0, r_max = 0.0;
     for (double r : p.radius) {

@@ -22,7 +22,7 @@ RunRecorder::RunRecorder(const std::filesystem::path& outdir, const OutputConfig
                          double final_axial_strain, double contact_angle_deg, bool resume)
     : outdir_(outdir), output_(output), final_strain_(final_axial_strain),
       contact_angle_(contact_angle_deg), fabric_strains_(output.fabric_strains) {
-    if (!resume) series_.emplace((outdir / "series.csv").string());
+    if (!resume) series_.emplace((outdir / "series.csv").string(), output.energy);
     std::sort(fabric_strains_.begin(), fabric_strains_.end());
     if (!fabric_strains_.empty()) std::filesystem::create_directories(outdir / "fabric");
 }
@@ -156,7 +156,7 @@ void RunRecorder::load(ArchiveReader& a) {
     a.get<std::int64_t>(); // format 2's count of deferred rows (always 0)
     const std::string path = (outdir_ / "series.csv").string();
     truncate_series(path, rows);
-    series_.emplace(path, true, rows);
+    series_.emplace(path, output_.energy, true, rows);
 }
 
 nlohmann::json RunRecorder::finish(const Simulation& sim, const RunStats& stats, int threads,

@@ -64,7 +64,7 @@ TEST(OutputErrors, TextWritersReportTheFileAndTheReason) {
     expect_disk_full(error_of([&] { io::write_packing(full, p, w); }), full);
     // One row after the header: the header fits in the stream's buffer, the row's flush fails.
     // (The appending writer writes no header; /dev/full accepts the open.)
-    io::SeriesWriter appending(full, true, 0);
+    io::SeriesWriter appending(full, false, true, 0);
     analysis::Record r;
     expect_disk_full(error_of([&] { appending.write(r); }), full);
 }

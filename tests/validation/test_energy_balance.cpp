@@ -120,6 +120,7 @@ void expect_balance(const std::string& mode) {
     c.density_scaling = true;
     c.final_axial_strain = 0.01;
     Simulation sim = build_simulation(c);
+    sim.track_energy = true; // output.energy
     Protocol protocol = build_protocol(c);
     RunControl rc = make_run_control(c);
     std::optional<EnergyBalance> after_growth, triaxial_start;
