@@ -216,6 +216,18 @@ std::unique_ptr<DemRunner> DemRunner::resume(const std::filesystem::path& outdir
         head.get_string(); // writer version (informative)
         Parameters params(dem_fields());
         params.load_string(head.get_string(), path.string());
+        // The spheres the checkpoint holds (its first array, after the thread count and the
+        // particles' tag) against those its scenario generates, before generating them: a
+        // damaged scenario asking for millions took minutes to be refused.
+        head.get<std::int32_t>();
+        head.get<std::uint32_t>();
+        const auto spheres = head.get<std::uint64_t>();
+        if (params.string("sample.packing_file").empty() &&
+            spheres != std::uint64_t(params.integer("sample.spheres")))
+            throw InputError("--resume",
+                             fmt::format("{}: the checkpoint holds {} spheres, its scenario's "
+                                         "sample.spheres is {}: damaged checkpoint",
+                                         path.string(), spheres, params.integer("sample.spheres")));
         std::unique_ptr<DemRunner> run(new DemRunner(params, outdir, options, ResumeTag{}));
         if (!errors.empty()) run->message("skipped damaged checkpoints: " + errors);
         run->load(payload, path.string());

@@ -253,3 +253,37 @@ TEST(Checkpoint, InconsistentStateIsRefusedNamingWhat) {
         }
     }
 }
+
+// A checkpoint whose scenario (checksum recomputed) asks for other spheres than it holds is
+// refused before any sphere is generated: one asking for 20 million took 836 s to be refused
+// under the sanitizers (found by the checkpoint fuzz target).
+TEST(Checkpoint, ScenarioAskingForOtherSpheresIsRefusedBeforeGenerating) {
+    const fs::path d = fresh_dir("ckpt-spheres");
+    {
+        run::DemRunner run(small_wet_run(1000000000), d);
+        run.advance(SIZE_MAX, 200);
+        run.checkpoint();
+    }
+    const fs::path ckpt = io::list_checkpoints(d).front();
+    const std::vector<char> payload = io::read_checkpoint_file(ckpt);
+    ArchiveReader r(payload.data(), payload.size(), "test");
+    const std::string version = r.get_string(), scenario = r.get_string();
+    const std::size_t rest = 2 * sizeof(std::uint64_t) + version.size() + scenario.size();
+    const std::string key = "spheres = 150";
+    const std::size_t at = scenario.find(key);
+    ASSERT_NE(at, std::string::npos) << scenario;
+    ArchiveWriter w;
+    w.put_string(version);
+    w.put_string(scenario.substr(0, at) + "spheres = 20000000" + scenario.substr(at + key.size()));
+    w.bytes(payload.data() + rest, payload.size() - rest);
+    io::write_checkpoint_file(ckpt, w.buffer());
+    try {
+        run::DemRunner::resume(d);
+        FAIL() << "resumed a checkpoint whose scenario disagrees with it";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find(
+                      "holds 150 spheres, its scenario's sample.spheres is 20000000"),
+                  std::string::npos)
+            << e.what();
+    }
+}
