@@ -34,7 +34,7 @@ Record make_record(const Simulation& sim, const std::string& stage, double eps_a
         r.additivity[a] = std::abs(w) > 0.0 ? rest / std::abs(w) : 0.0;
     }
     r.additivity_error = r.additivity.maxCoeff();
-    r.energy = energy_balance(sim);
+    if (sim.track_energy) r.energy = energy_balance(sim); // no one reads it otherwise
     return r;
 }
 
