@@ -1,8 +1,9 @@
 """Chung and Ooi's (2011) particle-impact benchmarks as the engine runs them: the force-time
 curves of tests 1 (two like spheres) and 2 (a sphere on a rigid wall) against Hertz's, and the
 oblique rebounds of test 4 (tangential velocity and spin against the incidence angle) against
-rigid-body impulse theory. Input: the CSV files that build/tests/test_impact_benchmarks writes
-with PENDULAR_IMPACT_CSV_DIR set (docs/testing.md). Usage:
+rigid-body impulse theory and the published curve. Input: the CSV files that
+build/tests/test_impact_benchmarks writes with PENDULAR_IMPACT_CSV_DIR set (docs/testing.md).
+Usage:
 python3 -m pendular_figures.impact_benchmarks CSV_DIR OUT_DIR
 (draws OUT_DIR/impact_force_time.png and OUT_DIR/impact_oblique.png)
 """
@@ -48,6 +49,7 @@ def oblique(csv_dir, png):
     laws = [("hertz-mindlin", "Hertz-Mindlin", "o"), ("linear-coulomb", "linear-Coulomb", "x")]
     cols = {law: read_columns(os.path.join(csv_dir, f"impact_oblique_{law}.csv"))
             for law, _, _ in laws}
+    published = read_columns(os.path.join(csv_dir, "impact_oblique_published.csv"))
     threshold = math.degrees(math.atan(7.0 * MU))  # tan theta = 7 mu (1 + e) / 2, e = 1
     angles = [0.5 * k for k in range(1, 180)]
     sliding_vt = [math.sin(math.radians(a)) - 2 * MU * math.cos(math.radians(a)) for a in angles]
@@ -68,6 +70,8 @@ def oblique(csv_dir, png):
         for c, (law, label, marker) in enumerate(laws):
             ax.plot(cols[law]["theta_deg"], cols[law][key], marker, ms=3.5, mfc="none",
                     color=f"C{c}", label=f"pendular, {label}")
+        ax.plot(published["theta_deg"], published[key], "s", ms=4, color="k",
+                label="Chung and Ooi 2011, alumina")
         ax.axvline(threshold, color="0.7", lw=0.8)
         ax.set_xlabel("incidence angle from the normal (deg)")
         ax.set_ylabel(ylabel)

@@ -511,17 +511,83 @@ void oblique_sticking(const std::string& law) {
     }
 }
 
+/// Chung and Ooi's test 4 results for the alumina sphere, read off their test-4 figure (the
+/// tangential restitution e_t = v_t' / v_t, the rebound spin |w'| and the recoil angle of the
+/// contact point, atan((v_t' - R w') / v_n'), against the incidence angle; their w' is negative
+/// for our positive spin), as digitised in Kratos DEMApplication's
+/// test_examples/basic_benchmarks/paper_data/benchmark4_graph{1,2,3}.dat and rounded.
+struct PublishedTest4 {
+    double deg, e_t, spin, recoil_deg;
+};
+constexpr PublishedTest4 published_test4[] = {
+    {5, 0.948, 19, 3.8},    {10, 0.687, 213, -1.6}, {15, 0.624, 378, -5.5}, {20, 0.616, 511, -7.5},
+    {25, 0.634, 599, -7.5}, {30, 0.684, 617, -3.5}, {35, 0.737, 582, 3.4},  {40, 0.781, 545, 11.6},
+    {50, 0.845, 457, 29.4}, {60, 0.893, 357, 47.8}, {70, 0.932, 246, 64.6}, {80, 0.966, 126, 78.7},
+    {85, 0.983, 63, 84.5}};
+
+/// The no-slip Hertz-Mindlin spring of another DEM code at the two smallest angles, where the
+/// published curve is steepest (de_t / dtheta = -0.05 per degree at 5 deg) and follows the
+/// sticking model most closely: Kratos DEMApplication's output for this test at dt = 2e-8 s
+/// (tests/DEM3D_chung_ooi_tests/test4_data), e_t and |w'|.
+constexpr PublishedTest4 peer_no_slip_test4[] = {{5, 0.854, 49.5, 0}, {10, 0.712, 194.6, 0}};
+
 } // namespace
+
+// Test 4 over the whole range of angles against the published curve, Hertz-Mindlin (the
+// curve's alumina and material constants). From 15 deg the measured e_t, |w'| and recoil angle
+// must lie within 0.012, 12 rad/s (2 % of the peak) and 1.5 deg of the values read off the
+// figure, about the reading's own consistency (the three curves read back give each other's
+// recoil angle to 0.5 deg). Measured (printed): e_t within 0.011 (at 15 deg, where the other
+// code's no-slip spring is 0.009 above the curve too), 4e-3 elsewhere; |w'| within 6 rad/s;
+// the recoil angle within 1.05 deg. At 5 and 10 deg, where the sticking spring decides, the
+// published curve (0.948, 0.687) lies above and below the no-slip springs, and pendular
+// (0.865, 0.711) is held to another code's no-slip Hertz-Mindlin within 0.015 and 8 rad/s.
+// A Mindlin stiffness 7 G* a for 8 G* a (tried) moves e_t by -0.024 at 15 deg and -0.075 at
+// 5 deg: the test fails.
+TEST(ImpactBenchmark, Test4ObliqueHertzMindlinFollowsThePublishedCurve) {
+    const ContactParams params = oblique_params("hertz-mindlin");
+    const double v = 3.9, r = 0.0025;
+    const auto measure = [&](double deg) {
+        const double theta = deg_to_rad(deg);
+        const Rebound out = oblique_impact("hertz-mindlin", params, theta);
+        const double e_t = out.vt / (v * std::sin(theta));
+        const double recoil = std::atan((out.vt - r * out.spin) / out.vn) * 180.0 / pi;
+        return PublishedTest4{deg, e_t, out.spin, recoil};
+    };
+    for (const PublishedTest4& ref : published_test4) {
+        if (ref.deg < 15.0) continue;
+        const PublishedTest4 got = measure(ref.deg);
+        const std::string label = "test4-hertz-mindlin " + std::to_string(int(ref.deg)) + " deg";
+        report(label, "e_t", got.e_t, ref.e_t);
+        report(label, "|w'| (rad/s)", got.spin, ref.spin);
+        report(label, "recoil (deg)", got.recoil_deg, ref.recoil_deg);
+        EXPECT_NEAR(got.e_t, ref.e_t, 0.012) << label;
+        EXPECT_NEAR(got.spin, ref.spin, 12.0) << label;
+        EXPECT_NEAR(got.recoil_deg, ref.recoil_deg, 1.5) << label;
+    }
+    for (const PublishedTest4& peer : peer_no_slip_test4) {
+        const PublishedTest4 got = measure(peer.deg);
+        const std::string label =
+            "test4-hertz-mindlin " + std::to_string(int(peer.deg)) + " deg (no-slip peer)";
+        report(label, "e_t", got.e_t, peer.e_t);
+        report(label, "|w'| (rad/s)", got.spin, peer.spin);
+        EXPECT_NEAR(got.e_t, peer.e_t, 0.015) << label;
+        EXPECT_NEAR(got.spin, peer.spin, 8.0) << label;
+    }
+    const auto dir = csv_dir();
+    if (!dir) return;
+    std::ofstream f(*dir / "impact_oblique_published.csv");
+    f << "theta_deg,vt_over_v,spin_r_over_v\n";
+    for (const PublishedTest4& ref : published_test4)
+        f << ref.deg << ',' << ref.e_t * std::sin(deg_to_rad(ref.deg)) << ',' << ref.spin * r / v
+          << '\n';
+}
 
 // Test 4, gross sliding (theta = 50, 65, 80 deg), Hertz-Mindlin: at 50 deg v_t' = 2.526 m/s and
 // w' = 461.3 rad/s (w' R / v = 0.296), at 80 deg 3.716 m/s and 124.6 rad/s. dt = Hertz
 // t_c(v_n) / 2000: 4.40e-9 s (50 deg) to 5.72e-9 s (80 deg).
 TEST(ImpactBenchmark, Test4ObliqueGrossSlidingHertzMindlinMatchesRigidBodyTheory) {
     oblique_sliding("hertz-mindlin");
-}
-
-TEST(ImpactBenchmark, Test4ObliqueStickingHertzMindlinStaysBelowTheSlidingBound) {
-    oblique_sticking("hertz-mindlin");
 }
 
 // The same for the linear law (Kn = 2 E R*, E = 3.8e11 Pa as a stiffness scale, Kt / Kn = 0.5):
