@@ -4,7 +4,9 @@
 // The packing comes from a file written by `pendular run --set output.packing_file=...`
 // (env PENDULAR_BENCH_PACKING); PENDULAR_BENCH_TILE=a,b,c replicates it a x b x c times
 // to make larger dense samples; PENDULAR_BENCH_WET=1 adds the capillary pass (10 kPa suction,
-// bridges at every contact); PENDULAR_BENCH_SKIN sets the Verlet skin (fraction of the mean
+// bridges at every contact); PENDULAR_BENCH_LAW picks the contact law (default
+// linear-coulomb; hertz-mindlin with E = 8.2 GPa, nu = 0.25, the contact-law study's grains),
+// PENDULAR_BENCH_ROLLING its rolling friction (default 0: none); PENDULAR_BENCH_SKIN sets the Verlet skin (fraction of the mean
 // radius, default: that of `pendular run`); PENDULAR_BENCH_ENERGY=1 tracks the energy balance
 // as `pendular run` does. Threads: OMP_NUM_THREADS. See bench/README.md.
 #include "capillary/capillary_pass.hpp"
@@ -56,8 +58,16 @@ Simulation load_sample() {
     sim.walls.fix_all();
     sort_spatially(sim.particles, 1e-4);
     const DemConfig defaults = io::default_dem_config();
-    const ContactParams params = defaults.contact; // E = 150 MPa, Kt/Kn = 0.5, 30 deg
-    sim.contact = make_contact_pass("linear-coulomb", params);
+    ContactParams params = defaults.contact; // E = 150 MPa, Kt/Kn = 0.5, 30 deg
+    const char* law_env = std::getenv("PENDULAR_BENCH_LAW");
+    const std::string law = law_env ? law_env : "linear-coulomb";
+    if (law == "hertz-mindlin") { // the contact-law study's grains (docs/contact-laws.md)
+        params.young_modulus = 8.2e9;
+        params.poisson_ratio = 0.25;
+    }
+    if (const char* mu_r = std::getenv("PENDULAR_BENCH_ROLLING"))
+        params.rolling_friction = std::atof(mu_r);
+    sim.contact = make_contact_pass(law, params);
     sim.damping = 0.2;
     double r_mean = 0.0;
     for (double r : sim.particles.radius) r_mean += r;

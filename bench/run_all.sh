@@ -41,6 +41,9 @@ PY
 echo "== DEM step (bench/run_dem_bench.sh)"
 QUICK=$quick bash bench/run_dem_bench.sh
 
+echo "== contact laws (bench/contact_law_cost.sh)"
+ROUNDS=${ROUNDS:-3} bash bench/contact_law_cost.sh 2
+
 if [[ "$quick" != 1 ]]; then
   echo "== pendular vs YADE (bench/dem_vs_yade.sh)"
   ROUNDS=${ROUNDS:-3} bash bench/dem_vs_yade.sh - 2 | tee "$BENCH_RESULTS/yade.log"

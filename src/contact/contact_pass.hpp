@@ -269,7 +269,7 @@ private:
     /// The rolling spring's lanes: the moment on j (in and out), its stiffness and limit.
     struct RollingLanes {
         double moment[3][block];
-        double kr[block], limit[block], m2[block];
+        double kr[block], limit[block], limit2[block], m2[block]; ///< m2 = |trial moment|^2
     };
     /// Inputs and outputs of the touching pairs of a block, packed (lane k = pair pair_of[k]).
     struct Lanes {
@@ -564,6 +564,8 @@ private:
             columns(l.wj, [&](int u) { return simd::load3(p.w[j[u]].data()); });
             columns(l.n_old, [&](int u) { return simd::load3(t.normal[c[u]].data()); });
             columns(l.shear, [&](int u) { return simd::load3(t.shear[c[u]].data()); });
+            if constexpr (rolling)
+                columns(l.roll.moment, [&](int u) { return simd::load3(t.rolling[c[u]].data()); });
         }
 #endif
         for (; q < m; ++q) {
@@ -574,6 +576,7 @@ private:
                 l.wj[a][q] = p.w[j][a];
                 l.n_old[a][q] = t.normal[c][a];
                 l.shear[a][q] = t.shear[c][a];
+                if constexpr (rolling) l.roll.moment[a][q] = t.rolling[c][a];
             }
         }
 #if defined(__AVX512F__)
@@ -610,10 +613,6 @@ private:
                 l.dash.inv_mi[q] = p.inv_mass[t.i[c]];
                 l.dash.inv_mj[q] = p.inv_mass[t.j[c]];
             }
-        if constexpr (rolling)
-            for (q = 0; q < m; ++q)
-                for (int a = 0; a < 3; ++a)
-                    l.roll.moment[a][q] = t.rolling[begin + g.pair_of[q]][a];
         return m;
     }
 
@@ -699,8 +698,10 @@ private:
                     x.roll.stiffness(law.normal_stiffness(l.ri[k], l.rj[k], overlap), rs);
                 m = RollingResistance::elastic(m, kr, dtheta);
                 m.to_lane(l.roll.moment, k);
+                const double limit = x.roll.limit(fn, rs);
                 l.roll.kr[k] = kr;
-                l.roll.limit[k] = x.roll.limit(fn, rs);
+                l.roll.limit[k] = limit;
+                l.roll.limit2[k] = limit * limit;
                 l.roll.m2[k] = dot(m, m);
             }
         }
@@ -716,14 +717,17 @@ private:
                 l.dash.power_t[k] = 0.0;
             }
         }
-        if constexpr (rolling)
-            for (std::size_t k = 0; k < count; ++k) {
+        if constexpr (rolling) {
+            const std::size_t rolling_slides =
+                lanes::list(lanes::less(l.roll.limit2, l.roll.m2, count), l.slide_of);
+            for (std::size_t q = 0; q < rolling_slides; ++q) {
+                const std::size_t k = l.slide_of[q];
                 const double lim = l.roll.limit[k], m2 = l.roll.m2[k];
-                if (!(m2 > lim * lim)) continue;
                 const double scale = lim / std::sqrt(m2);
                 for (int a = 0; a < 3; ++a) l.roll.moment[a][k] *= scale;
                 if (slip) *slip += RollingResistance::slip_energy(l.roll.kr[k], lim, m2);
             }
+        }
         if constexpr (dashpots)
             if (dashpot)
                 for (std::size_t k = 0; k < count; ++k)
@@ -761,6 +765,12 @@ private:
             };
             simd::store_vec3x8(column(0), column(1), column(2), t.normal[begin + k].data());
             simd::store_vec3x8(spring(0), spring(1), spring(2), t.shear[begin + k].data());
+            if constexpr (rolling) {
+                const auto moment = [&](int a) {
+                    return _mm512_maskz_expand_pd(keep, _mm512_loadu_pd(l.roll.moment[a] + q));
+                };
+                simd::store_vec3x8(moment(0), moment(1), moment(2), t.rolling[begin + k].data());
+            }
             q += std::size_t(std::popcount(unsigned(keep)));
         }
 #endif
@@ -770,6 +780,7 @@ private:
             const std::size_t c = begin + k;
             for (int a = 0; a < 3; ++a) t.normal[c][a] = g.d[a][k];
             t.shear[c].setZero();
+            if constexpr (rolling) t.rolling[c].setZero();
         }
         const std::uint64_t before_rest =
             rest < 64 ? (std::uint64_t(1) << rest) - 1 : ~std::uint64_t(0);
@@ -777,12 +788,8 @@ private:
              ++q) {
             const std::size_t c = begin + g.pair_of[q];
             for (int a = 0; a < 3; ++a) t.shear[c][a] = l.shear[a][q];
-        }
-        if constexpr (rolling) {
-            for (k = 0; k < count; ++k) t.rolling[begin + k].setZero();
-            for (std::size_t q = 0; q < touching; ++q)
-                for (int a = 0; a < 3; ++a)
-                    t.rolling[begin + g.pair_of[q]][a] = l.roll.moment[a][q];
+            if constexpr (rolling)
+                for (int a = 0; a < 3; ++a) t.rolling[c][a] = l.roll.moment[a][q];
         }
         if (!store_loads) return;
         for (k = 0; k < count; ++k) t.load[begin + k] = PairLoad{};
