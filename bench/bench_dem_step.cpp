@@ -6,9 +6,10 @@
 // to make larger dense samples; PENDULAR_BENCH_WET=1 adds the capillary pass (10 kPa suction,
 // bridges at every contact); PENDULAR_BENCH_LAW picks the contact law (default
 // linear-coulomb; hertz-mindlin with E = 8.2 GPa, nu = 0.25, the contact-law study's grains),
-// PENDULAR_BENCH_ROLLING its rolling friction (default 0: none); PENDULAR_BENCH_SKIN sets the Verlet skin (fraction of the mean
-// radius, default: that of `pendular run`); PENDULAR_BENCH_ENERGY=1 tracks the energy balance
-// as `pendular run` does. Threads: OMP_NUM_THREADS. See bench/README.md.
+// PENDULAR_BENCH_ROLLING its rolling friction (default 0: none); PENDULAR_BENCH_SKIN sets the
+// Verlet skin (fraction of the mean radius, default: that of `pendular run`);
+// PENDULAR_BENCH_ENERGY=1 tracks the energy balance as `pendular run` does. Threads:
+// OMP_NUM_THREADS. See bench/README.md.
 #include "capillary/capillary_pass.hpp"
 #include "contact/registry.hpp"
 #include "drivers/protocol.hpp"

@@ -9,7 +9,7 @@ namespace pendular::analysis {
 using namespace pendular::core;
 
 Record make_record(const Simulation& sim, const std::string& stage, double eps_axial,
-                   double eps_vol, double unbalanced) {
+                   double eps_vol, double unbalanced, int axis) {
     Record r;
     r.step = sim.step;
     r.time = sim.time;
@@ -21,12 +21,13 @@ Record make_record(const Simulation& sim, const std::string& stage, double eps_a
     r.wall = wall_stress(sim.walls);
     r.love = love_weber_stress(sim);
     r.cont_principal = principal_values(r.love.contact);
-    const AxialLateral cap = axial_lateral_principal(r.love.capillary, 1);
+    const AxialLateral cap = axial_lateral_principal(r.love.capillary, axis);
     r.cap_axial = cap.axial;
     r.cap_lateral = cap.lateral;
     const double sum = cap.axial + cap.lateral;
     r.alpha = sum != 0.0 ? 2.0 * (cap.axial - cap.lateral) / sum : 0.0;
-    r.q = r.wall[1] - 0.5 * (r.wall[0] + r.wall[2]);
+    // (wall[0] + wall[2] for Y: the addition commutes, bit for bit)
+    r.q = r.wall[axis] - 0.5 * (r.wall[(axis + 1) % 3] + r.wall[(axis + 2) % 3]);
     r.p = (r.wall[0] + r.wall[1] + r.wall[2]) / 3.0;
     for (int a = 0; a < 3; ++a) {
         const double w = r.wall[a];

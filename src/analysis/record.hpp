@@ -23,15 +23,16 @@ struct Record {
     double cap_axial = 0.0;             ///< capillary principal value along Y (Pa)
     double cap_lateral = 0.0;           ///< mean of the two lateral capillary principal values (Pa)
     double alpha = 0.0;                 ///< capillary anisotropy 2 (s1 - s2) / (s1 + s2) (-)
-    double q = 0.0;                     ///< deviator wall_yy - (wall_xx + wall_zz) / 2 (Pa)
+    double q = 0.0;                     ///< deviator: axial wall stress - lateral mean (Pa)
     double p = 0.0;                     ///< mean wall stress (Pa)
     Vec3 additivity = Vec3::Zero();     ///< |wall - cont - cap| / |wall| per axis (-)
     double additivity_error = 0.0;      ///< largest of the three (-)
     EnergyBalance energy;               ///< energy balance terms (J)
 };
 
-/// Measures a record of the current state.
+/// Measures a record of the current state; `axis` is the loading axis of q and of the
+/// capillary stress' anisotropy (0, 1, 2: x, y, z).
 Record make_record(const Simulation& sim, const std::string& stage, double eps_axial,
-                   double eps_vol, double unbalanced);
+                   double eps_vol, double unbalanced, int axis = 1);
 
 } // namespace pendular::analysis

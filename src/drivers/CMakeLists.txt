@@ -4,6 +4,8 @@ add_library(pendular_drivers STATIC
   equilibrium.cpp
   sample_generator.cpp
   stages.cpp
+  axial_loading.cpp
+  stress_targets.cpp
   strain_rate_control.cpp
   protocol.cpp
   wetting.cpp

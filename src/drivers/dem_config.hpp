@@ -11,6 +11,24 @@
 namespace pendular::drivers {
 using namespace pendular::contact;
 
+/// One stage of the run, every key resolved (io/stage_list.cpp reads the scenario's
+/// [[stage]] tables, or makes the paper's protocol from the protocol.* keys when there are
+/// none). Which members a kind reads: docs/stress-paths.md.
+struct StageConfig {
+    std::string kind;        ///< a stage_label(): "growth", "triaxial", ...
+    int axis{};              ///< 0, 1, 2: x, y, z
+    double stress{};         ///< Pa: the kind's target stress (p for constant_p, true_triaxial)
+    double lateral_stress{}; ///< Pa
+    double strain{};         ///< axial strain target (-), negative in extension
+    double rate{};           ///< axial strain rate (1/s); 0 = adaptive
+    double b{};              ///< true_triaxial's (s2 - s3) / (s1 - s3)
+    double amplitude{};      ///< cyclic's axial strain amplitude (-)
+    long cycles{};           ///< cyclic's number of cycles
+    long steps{};            ///< hold: steps (0 = not by steps)
+    double time{};           ///< hold: simulated seconds (0 = not by time)
+    bool operator==(const StageConfig&) const = default;
+};
+
 /// Everything a DEM run needs (SI units, angles in degrees). Every member is a scenario key of
 /// `pendular run`, whose default, unit, range and meaning are declared once, in
 /// io/dem_fields.cpp: start from io::default_dem_config() (the members are zero-initialised
@@ -30,12 +48,13 @@ struct DemConfig {
     std::string capillary_model;
     double creation_gap{}; ///< m: bridges created up to this gap at wetting
     // protocol
-    double compaction_stress{};    ///< Pa
-    double confining_pressure{};   ///< Pa
-    double axial_strain_rate{};    ///< 1/s; 0 = adaptive
-    double final_axial_strain{};   ///< -
-    double unbalanced_tolerance{}; ///< -
-    double stress_tolerance{};     ///< relative wall-stress tolerance of servo stages (-)
+    double compaction_stress{};      ///< Pa
+    double confining_pressure{};     ///< Pa
+    double axial_strain_rate{};      ///< 1/s; 0 = adaptive
+    double final_axial_strain{};     ///< -
+    double unbalanced_tolerance{};   ///< -
+    double stress_tolerance{};       ///< relative wall-stress tolerance of servo stages (-)
+    std::vector<StageConfig> stages; ///< the run's stages, in order; empty = the paper's
     // numerics
     double timestep_safety{}; ///< fraction of the critical step (-)
     double time_step{};       ///< s; 0 = automatic

@@ -52,7 +52,7 @@ RunEnd Protocol::advance(Simulation& sim, const RunControl& control, ProtocolCur
             cursor.first_step = sim.step;
         }
         const long first = cursor.first_step;
-        const bool loading = stage->kind() == StageKind::triaxial;
+        const bool loading = stage->loading();
         bool finished = false;
         while (!finished) {
             if (max_steps >= 0 && sim.step - step0 >= max_steps) {

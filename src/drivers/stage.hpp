@@ -9,14 +9,27 @@ namespace pendular::drivers {
 
 /// What a stage does: the runner, the recorder and the outputs decide by kind, never by name.
 enum class StageKind {
-    growth,    ///< radius growth to the compaction stress
-    friction,  ///< friction switch at constant stress
-    wetting,   ///< bridges created, equilibrium at constant stress
-    isotropic, ///< isotropic compression to the confining pressure
-    triaxial,  ///< triaxial compression (the shearing stage)
+    growth,        ///< radius growth to the compaction stress
+    friction,      ///< friction switch at constant stress
+    wetting,       ///< bridges created, equilibrium at constant stress
+    isotropic,     ///< isotropic compression to the confining pressure
+    triaxial,      ///< triaxial compression or extension (the paper's shearing stage)
+    oedometric,    ///< axial strain with the lateral walls fixed
+    constant_p,    ///< axial strain at constant mean stress
+    true_triaxial, ///< axial strain at constant mean stress and b
+    cyclic,        ///< axial strain cycles at a lateral stress
+    unload,        ///< the walls servo-controlled to a lower stress
+    hold,          ///< the walls held at their stresses for a time or until equilibrium
 };
 
-/// Label of a stage kind, written in the series' `stage` column ("growth", "triaxial", ...).
+/// Every kind, in declaration order (the scenario's choices).
+inline constexpr StageKind all_stage_kinds[] = {
+    StageKind::growth,   StageKind::friction,   StageKind::wetting,    StageKind::isotropic,
+    StageKind::triaxial, StageKind::oedometric, StageKind::constant_p, StageKind::true_triaxial,
+    StageKind::cyclic,   StageKind::unload,     StageKind::hold};
+
+/// Label of a stage kind, written in the series' `stage` column ("growth", "triaxial", ...)
+/// and the scenario's [[stage]] kind.
 inline const char* stage_label(StageKind kind) {
     switch (kind) {
     case StageKind::growth:
@@ -29,6 +42,18 @@ inline const char* stage_label(StageKind kind) {
         return "isotropic";
     case StageKind::triaxial:
         return "triaxial";
+    case StageKind::oedometric:
+        return "oedometric";
+    case StageKind::constant_p:
+        return "constant_p";
+    case StageKind::true_triaxial:
+        return "true_triaxial";
+    case StageKind::cyclic:
+        return "cyclic";
+    case StageKind::unload:
+        return "unload";
+    case StageKind::hold:
+        return "hold";
     }
     return "?";
 }
@@ -62,6 +87,14 @@ public:
     virtual double progress(const Simulation&) const { return -1.0; }
     /// One-line state for diagnostics (e.g. why a stage did not converge).
     virtual std::string state(const Simulation&) const { return ""; }
+    /// True for a strain-controlled loading stage (triaxial, oedometric, ...): the recorder
+    /// spaces its rows by strain and takes the test's results (peak, fabric) from them.
+    virtual bool loading() const { return false; }
+    /// The loading axis (0, 1, 2 for x, y, z): the axial stress of q and of the capillary
+    /// stress' anisotropy. Y unless the stage loads along another.
+    virtual int axis() const { return 1; }
+    /// Axial strain between two series rows of a loading stage (-).
+    virtual double record_spacing() const { return 0.0; }
     /// Axial strain of a loading stage (-), compression positive; 0 for preparation stages.
     virtual double axial_strain(const Simulation&) const { return 0.0; }
     /// Volumetric strain of a loading stage (-), contraction positive; 0 for preparation.

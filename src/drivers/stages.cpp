@@ -1,7 +1,5 @@
 #include "drivers/stages.hpp"
 
-#include "drivers/strain_rate_control.hpp"
-
 #include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
@@ -114,79 +112,6 @@ std::string StressHold::settings() const {
 
 std::string StressHold::state(const Simulation& sim) const {
     return wall_state(sim);
-}
-
-// ---- TriaxialCompression
-
-void TriaxialCompression::begin(Simulation& sim) {
-    h0_ = sim.walls.length(1);
-    v0_ = sim.walls.volume();
-    for (int k = 0; k < WallSet::count; ++k) {
-        if (WallSet::axis_of(k) == 1) {
-            sim.walls.control[k] = WallControl::Velocity;
-        } else {
-            sim.walls.control[k] = WallControl::Stress;
-            sim.walls.target_stress[k] = confining_;
-        }
-    }
-    // Ceiling for the adaptive rate: inertial number I = rate d sqrt(rho / p) of 1e-3, well in
-    // the quasi-static regime (GDR MiDi 2004); the unbalanced-force control lowers it further.
-    double d_mean = 0.0;
-    for (double r : sim.particles.radius) d_mean += 2.0 * r;
-    d_mean /= double(sim.particles.size());
-    rate_cap_ = 1e-3 / (d_mean * std::sqrt(sim.particles.density / confining_));
-    rate_ = fixed_rate_ > 0.0 ? fixed_rate_ : 0.05 * rate_cap_;
-    rate_min_used_ = rate_max_used_ = rate_;
-}
-
-void TriaxialCompression::advance(Simulation& sim) {
-    const double v = 0.5 * rate_ * h0_;
-    sim.walls.velocity[2] = v;  // low Y wall moves up
-    sim.walls.velocity[3] = -v; // high Y wall moves down
-}
-
-bool TriaxialCompression::check(Simulation& sim, const StageCheck& c) {
-    if (fixed_rate_ <= 0.0) {
-        rate_ = AdaptiveStrainRate::next(rate_, c.unbalanced, tol_, rate_cap_);
-        rate_min_used_ = std::min(rate_min_used_, rate_);
-        rate_max_used_ = std::max(rate_max_used_, rate_);
-    }
-    return axial_strain(sim) >= final_;
-}
-
-double TriaxialCompression::axial_strain(const Simulation& sim) const {
-    return h0_ > 0.0 ? (h0_ - sim.walls.length(1)) / h0_ : 0.0;
-}
-
-double TriaxialCompression::volumetric_strain(const Simulation& sim) const {
-    return v0_ > 0.0 ? (v0_ - sim.walls.volume()) / v0_ : 0.0;
-}
-
-std::string TriaxialCompression::target() const {
-    return fmt::format("eps_axial -> {:.3g} %", 100.0 * final_);
-}
-
-std::string TriaxialCompression::settings() const {
-    return fmt::format("confining {} Pa, rate {} 1/s (0 = adaptive), final axial strain {}, "
-                       "unbalanced tolerance {}",
-                       confining_, fixed_rate_, final_, tol_);
-}
-
-double TriaxialCompression::progress(const Simulation& sim) const {
-    return std::clamp(axial_strain(sim) / final_, 0.0, 1.0);
-}
-
-std::string TriaxialCompression::state(const Simulation& sim) const {
-    return wall_state(sim) +
-           fmt::format(", eps_axial {:.4g} %, rate {:.3g} 1/s", 100.0 * axial_strain(sim), rate_);
-}
-
-void TriaxialCompression::save(ArchiveWriter& a) const {
-    for (double v : {h0_, v0_, rate_, rate_cap_, rate_min_used_, rate_max_used_}) a.put(v);
-}
-
-void TriaxialCompression::load(ArchiveReader& a, Simulation&, bool) {
-    for (double* v : {&h0_, &v0_, &rate_, &rate_cap_, &rate_min_used_, &rate_max_used_}) a.get(*v);
 }
 
 } // namespace pendular::drivers

@@ -3,6 +3,7 @@ add_library(pendular_io STATIC
   parameters.cpp
   dem_fields.cpp
   dem_scenario.cpp
+  stage_list.cpp
   series_writer.cpp
   fabric_writer.cpp
   vtk_writer.cpp

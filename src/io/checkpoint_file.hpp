@@ -20,8 +20,9 @@ namespace pendular::io {
 /// Version of the checkpoint layout; bumped whenever what a checkpoint holds changes
 /// (2: the recorder's count of rows deferred out of transients; 3: the pair load's half
 /// overlap, one cache line per pair, and the bridges' force at contact; 4: the energy ledger;
-/// 5: the walls' material and the Poisson ratio in the contact parameters).
-inline constexpr std::uint32_t checkpoint_format_version = 5;
+/// 5: the walls' material and the Poisson ratio in the contact parameters; 6: the loading
+/// stages' direction, cycles and mean stress, the recorder's downward strain mark and K0).
+inline constexpr std::uint32_t checkpoint_format_version = 6;
 
 /// Writes `payload` to `path` atomically. Throws OutputError naming the file on I/O failure
 /// (disk full, file size limit), after removing the incomplete temporary file: `path` and

@@ -1,4 +1,5 @@
 #include "io/dem_scenario.hpp"
+#include "io/stage_list.hpp"
 
 #include "capillary/limits.hpp"
 #include "contact/registry.hpp"
@@ -82,6 +83,7 @@ const std::vector<FieldSpec>& dem_fields() {
                                                  {},
                                                  law.name + " only: " + k.doc}) +
                      1;
+        for (auto& f : stage_fields()) shared.push_back(std::move(f));
         return shared;
     }();
     return fields;

@@ -1,5 +1,7 @@
 #include "io/dem_scenario.hpp"
 
+#include "io/stage_list.hpp"
+
 #include "contact/registry.hpp"
 #include "core/error.hpp"
 
@@ -97,6 +99,7 @@ DemConfig to_dem_config(const Parameters& p) {
     c.density_scaling = p.boolean("numerics.density_scaling");
     c.servo_gain = p.real("numerics.servo_gain");
     c.check_every = static_cast<int>(p.integer("numerics.check_every"));
+    c.stages = to_stage_configs(p, c);
     return c;
 }
 

@@ -144,9 +144,61 @@ void collect(const toml::table& table, const std::string& prefix,
 
 Parameters::Parameters(std::vector<FieldSpec> specs) : specs_(std::move(specs)) {
     for (std::size_t i = 0; i < specs_.size(); ++i) {
-        index_[specs_[i].key] = i;
-        values_[specs_[i].key] = specs_[i].default_value;
+        const std::string& key = specs_[i].key;
+        if (const auto at = key.find("[]."); at != std::string::npos) {
+            list_specs_[key.substr(0, at)].push_back(specs_[i]);
+            continue;
+        }
+        index_[key] = i;
+        values_[key] = specs_[i].default_value;
     }
+}
+
+const FieldSpec& Parameters::list_spec(const std::string& name, const std::string& key,
+                                       std::size_t entry) const {
+    const auto& specs = list_specs_.at(name);
+    for (const auto& s : specs)
+        if (s.key == name + "[]." + key) return s;
+    std::string known;
+    for (const auto& s : specs)
+        known += (known.empty() ? "" : ", ") + s.key.substr(name.size() + 3);
+    throw InputError(fmt::format("{}[{}].{}", name, entry + 1, key),
+                     fmt::format("unknown key; keys of [[{}]] are: {}", name, known));
+}
+
+const std::vector<Parameters::ListEntry>& Parameters::list(const std::string& name) const {
+    if (!list_specs_.count(name)) throw InputError(name, "not a list of this scenario");
+    static const std::vector<ListEntry> none;
+    const auto it = lists_.find(name);
+    return it == lists_.end() ? none : it->second;
+}
+
+void Parameters::set_list(const std::string& name, const std::vector<ListEntry>& entries) {
+    if (!list_specs_.count(name)) throw InputError(name, "not a list of this scenario");
+    std::vector<ListEntry> checked;
+    for (std::size_t e = 0; e < entries.size(); ++e) {
+        ListEntry out;
+        for (const auto& [key, given] : entries[e]) {
+            FieldSpec s = list_spec(name, key, e);
+            s.key = fmt::format("{}[{}].{}", name, e + 1, key); // errors name the entry
+            FieldValue value = given;
+            if (s.type == FieldType::Real)
+                if (const auto* i = std::get_if<std::int64_t>(&value))
+                    value = static_cast<double>(*i);
+            const bool type_ok =
+                (s.type == FieldType::Real && std::holds_alternative<double>(value)) ||
+                (s.type == FieldType::Integer && std::holds_alternative<std::int64_t>(value)) ||
+                (s.type == FieldType::Boolean && std::holds_alternative<bool>(value)) ||
+                (s.type == FieldType::String && std::holds_alternative<std::string>(value));
+            if (!type_ok)
+                throw InputError(s.key, fmt::format("expected {}; allowed: {}", type_name(s.type),
+                                                    describe_range(s)));
+            validate(s, value);
+            out[key] = std::move(value);
+        }
+        checked.push_back(std::move(out));
+    }
+    lists_[name] = std::move(checked);
 }
 
 const FieldSpec& Parameters::spec(const std::string& key) const {
@@ -213,8 +265,34 @@ void Parameters::load_string(const std::string& text, const std::string& origin)
                                              e.source().begin.line, e.source().begin.column,
                                              e.description()));
     }
+    // Lists first ([[stage]] tables), each replacing the list it names; then the keys.
+    for (const auto& [k, v] : table) {
+        const std::string name(k.str());
+        if (!list_specs_.count(name)) continue;
+        const auto* arr = v.as_array();
+        if (!arr || !arr->is_array_of_tables())
+            throw InputError(name, fmt::format("expected [[{}]] tables", name));
+        std::vector<ListEntry> entries;
+        for (std::size_t e = 0; e < arr->size(); ++e) {
+            ListEntry entry;
+            for (const auto& [sk, sv] : *(*arr)[e].as_table()) {
+                FieldSpec s = list_spec(name, std::string(sk.str()), e);
+                s.key = fmt::format("{}[{}].{}", name, e + 1, sk.str());
+                entry[std::string(sk.str())] = from_node(s, sv);
+            }
+            entries.push_back(std::move(entry));
+        }
+        set_list(name, entries);
+    }
     std::vector<std::pair<std::string, const toml::node*>> leaves;
-    collect(table, "", leaves);
+    for (const auto& [k, v] : table) {
+        const std::string key(k.str());
+        if (list_specs_.count(key)) continue;
+        if (const auto* sub = v.as_table())
+            collect(*sub, key, leaves);
+        else
+            leaves.emplace_back(key, &v);
+    }
     for (const auto& [key, node] : leaves) set(key, from_node(spec(key), *node));
 }
 
@@ -232,6 +310,36 @@ void Parameters::apply_set(const std::string& assignment) {
         throw InputError("--set", "expected key=value, got \"" + assignment + "\"");
     std::string key = assignment.substr(0, eq);
     std::string text = assignment.substr(eq + 1);
+    if (const auto open = key.find('['); open != std::string::npos && open > 0) {
+        // NAME[i].key: a key of an entry that the scenario gives (i from 1)
+        const std::string name = key.substr(0, open);
+        const auto close = key.find("].", open);
+        if (!list_specs_.count(name) || close == std::string::npos)
+            throw InputError(key, "unknown key");
+        std::size_t entry = 0;
+        try {
+            entry = std::stoul(key.substr(open + 1, close - open - 1));
+        } catch (const std::exception&) {
+            throw InputError(key, fmt::format("expected {}[N].key with N from 1", name));
+        }
+        auto entries = list(name);
+        if (entry < 1 || entry > entries.size())
+            throw InputError(key, fmt::format("the scenario has {} [[{}]] tables: allowed N in "
+                                              "[1, {}]",
+                                              entries.size(), name, entries.size()));
+        const std::string leaf = key.substr(close + 2);
+        FieldSpec s = list_spec(name, leaf, entry - 1);
+        s.key = key;
+        toml::table t;
+        try {
+            t = toml::parse("v = " + text);
+        } catch (const toml::parse_error&) {
+            t = toml::table{{"v", text}};
+        }
+        entries[entry - 1][leaf] = from_node(s, *t.get("v"));
+        set_list(name, entries);
+        return;
+    }
     const FieldSpec& s = spec(key);
     toml::table t;
     try {
@@ -274,6 +382,7 @@ std::string Parameters::to_toml() const {
     std::vector<std::string> tables;
     std::map<std::string, std::vector<const FieldSpec*>> by_table;
     for (const auto& s : specs_) {
+        if (s.key.find("[].") != std::string::npos) continue; // lists follow, as [[name]]
         auto dot = s.key.rfind('.');
         std::string t = dot == std::string::npos ? "" : s.key.substr(0, dot);
         if (!by_table.count(t)) tables.push_back(t);
@@ -291,6 +400,18 @@ std::string Parameters::to_toml() const {
             out << "\n";
         }
     }
+    for (const auto& [name, entries] : lists_)
+        for (const auto& entry : entries) {
+            out << "\n[[" << name << "]]\n";
+            for (const auto& s : list_specs_.at(name)) { // in declaration order
+                const std::string leaf = s.key.substr(name.size() + 3);
+                const auto it = entry.find(leaf);
+                if (it == entry.end()) continue;
+                out << leaf << " = " << to_toml_value(it->second);
+                if (!s.unit.empty() && s.unit != "-") out << "  # " << s.unit;
+                out << "\n";
+            }
+        }
     return out.str();
 }
 

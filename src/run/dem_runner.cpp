@@ -1,7 +1,7 @@
 #include "run/dem_runner.hpp"
 
 #include "core/error.hpp"
-#include "drivers/stages.hpp"
+#include "drivers/axial_loading.hpp"
 #include "io/checkpoint_file.hpp"
 #include "io/packing_file.hpp"
 #include "io/run_state.hpp"
@@ -76,7 +76,7 @@ void DemRunner::setup(bool resume) {
     control_.stop = options_.stop;
     checkpoint_every_ =
         output_.checkpoint_every > 0 ? output_.checkpoint_every : automatic_checkpoint_every;
-    recorder_.emplace(outdir_, output_, config_.final_axial_strain, config_.contact_angle, resume);
+    recorder_.emplace(outdir_, output_, config_.contact_angle, resume);
     if (output_.vtk_every > 0) vtk_.emplace(outdir_);
     control_.on_record = [this](const Simulation& s, const Stage& stage, bool end) {
         recorder_->on_record(s, stage, end);
@@ -273,8 +273,7 @@ nlohmann::json DemRunner::finish_unguarded() {
     if (vtk_ && (vtk_->frames().empty() || vtk_->frames().back().first != sim_.step))
         vtk_->write(sim_);
     nlohmann::json extra;
-    if (const auto* tri =
-            dynamic_cast<const TriaxialCompression*>(protocol_.stages().back().get())) {
+    if (const auto* tri = dynamic_cast<const AxialLoading*>(protocol_.stages().back().get())) {
         extra["axial_strain_rate_min"] = tri->rate_min_used();
         extra["axial_strain_rate_max"] = tri->rate_max_used();
     }

@@ -1,7 +1,9 @@
 #include "run/experiment.hpp"
 
 #include "contact/registry.hpp"
+#include "drivers/axial_loading.hpp"
 #include "drivers/stages.hpp"
+#include "drivers/stress_targets.hpp"
 #include "drivers/wetting.hpp"
 #include "io/packing_file.hpp"
 
@@ -49,15 +51,24 @@ Simulation build_simulation(const DemConfig& config) {
     return sim;
 }
 
-Protocol build_protocol(const DemConfig& c) {
-    Protocol protocol;
-    if (c.packing_file.empty())
-        protocol.add(std::make_unique<RadiusGrowth>(c.compaction_stress, c.compaction_friction,
-                                                    c.unbalanced_tolerance, c.stress_tolerance));
-    protocol.add(std::make_unique<StressHold>(StageKind::friction, c.compaction_stress,
-                                              c.contact.friction_angle, c.unbalanced_tolerance,
-                                              c.stress_tolerance));
-    if (c.capillary_mode != "dry") {
+namespace {
+StageKind kind_of(const std::string& label) {
+    for (const StageKind k : all_stage_kinds)
+        if (label == stage_label(k)) return k;
+    throw std::logic_error("unknown stage kind " + label);
+}
+
+std::unique_ptr<Stage> make_stage(const StageConfig& s, const DemConfig& c) {
+    const StageKind kind = kind_of(s.kind);
+    switch (kind) {
+    case StageKind::growth:
+        return std::make_unique<RadiusGrowth>(s.stress, c.compaction_friction,
+                                              c.unbalanced_tolerance, c.stress_tolerance);
+    case StageKind::friction:
+    case StageKind::isotropic:
+        return std::make_unique<StressHold>(kind, s.stress, c.contact.friction_angle,
+                                            c.unbalanced_tolerance, c.stress_tolerance);
+    case StageKind::wetting: {
         capillary::CapillaryPassSpec spec;
         spec.mode = c.capillary_mode;
         spec.law.model = c.capillary_model;
@@ -72,14 +83,70 @@ Protocol build_protocol(const DemConfig& c) {
             spec.law.r_max = 0.5 * (g.table.empty() ? g.d_max : g.table.back()[0]);
             capillary::check_pendular_range(spec.law);
         }
-        protocol.add(std::make_unique<Wetting>(spec, c.creation_gap, c.compaction_stress,
-                                               c.unbalanced_tolerance, c.stress_tolerance));
+        return std::make_unique<Wetting>(spec, c.creation_gap, s.stress, c.unbalanced_tolerance,
+                                         c.stress_tolerance);
     }
-    protocol.add(std::make_unique<StressHold>(StageKind::isotropic, c.confining_pressure,
-                                              c.contact.friction_angle, c.unbalanced_tolerance,
-                                              c.stress_tolerance));
-    protocol.add(std::make_unique<TriaxialCompression>(
-        c.confining_pressure, c.axial_strain_rate, c.final_axial_strain, c.unbalanced_tolerance));
+    case StageKind::triaxial:
+    case StageKind::oedometric:
+    case StageKind::constant_p:
+    case StageKind::true_triaxial:
+    case StageKind::cyclic: {
+        AxialLoadingSpec a;
+        a.kind = kind;
+        a.axis = s.axis;
+        a.lateral_stress = s.lateral_stress;
+        a.mean_stress = s.stress;
+        a.b = s.b;
+        a.strain = s.strain;
+        a.rate = s.rate;
+        a.amplitude = s.amplitude;
+        a.cycles = s.cycles;
+        a.unbalanced_tol = c.unbalanced_tolerance;
+        return std::make_unique<AxialLoading>(a);
+    }
+    case StageKind::unload:
+    case StageKind::hold: {
+        StressTargetsSpec t;
+        t.kind = kind;
+        t.axis = s.axis;
+        t.axial = s.stress;
+        t.lateral = s.lateral_stress;
+        t.steps = s.steps;
+        t.time = s.time;
+        t.unbalanced_tol = c.unbalanced_tolerance;
+        t.stress_tol = c.stress_tolerance;
+        return std::make_unique<StressTargets>(t);
+    }
+    }
+    throw std::logic_error("unhandled stage kind");
+}
+} // namespace
+
+std::vector<StageConfig> paper_stages(const DemConfig& c) {
+    const auto stage = [](const char* kind, double stress) {
+        StageConfig s;
+        s.kind = kind;
+        s.axis = 1;
+        s.stress = stress;
+        return s;
+    };
+    std::vector<StageConfig> out;
+    if (c.packing_file.empty()) out.push_back(stage("growth", c.compaction_stress));
+    out.push_back(stage("friction", c.compaction_stress));
+    if (c.capillary_mode != "dry") out.push_back(stage("wetting", c.compaction_stress));
+    out.push_back(stage("isotropic", c.confining_pressure));
+    StageConfig t = stage("triaxial", 0.0);
+    t.lateral_stress = c.confining_pressure;
+    t.strain = c.final_axial_strain;
+    t.rate = c.axial_strain_rate;
+    out.push_back(t);
+    return out;
+}
+
+Protocol build_protocol(const DemConfig& c) {
+    Protocol protocol;
+    for (const StageConfig& s : c.stages.empty() ? paper_stages(c) : c.stages)
+        protocol.add(make_stage(s, c));
     return protocol;
 }
 

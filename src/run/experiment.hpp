@@ -11,9 +11,11 @@ using namespace pendular::drivers;
 /// Builds the sample (generated or loaded), the walls, the laws and the numerics.
 Simulation build_simulation(const DemConfig& config);
 
-/// The stages: growth (unless a packing was loaded), friction switch at the compaction stress,
-/// wetting (unless capillary_mode is "dry"), isotropic compression to the confining pressure,
-/// triaxial compression.
+/// The paper's protocol from the protocol.* values: growth (unless a packing was loaded),
+/// friction switch at the compaction stress, wetting (unless capillary_mode is "dry"),
+/// isotropic compression to the confining pressure, triaxial compression along Y.
+std::vector<StageConfig> paper_stages(const DemConfig& config);
+/// The stages of config.stages in order, or paper_stages() when it is empty.
 Protocol build_protocol(const DemConfig& config);
 
 /// RunControl filled from the configuration's numerics.

@@ -19,34 +19,38 @@ using namespace pendular::analysis;
 using namespace pendular::io;
 
 RunRecorder::RunRecorder(const std::filesystem::path& outdir, const OutputConfig& output,
-                         double final_axial_strain, double contact_angle_deg, bool resume)
-    : outdir_(outdir), output_(output), final_strain_(final_axial_strain),
-      contact_angle_(contact_angle_deg), fabric_strains_(output.fabric_strains) {
+                         double contact_angle_deg, bool resume)
+    : outdir_(outdir), output_(output), contact_angle_(contact_angle_deg),
+      fabric_strains_(output.fabric_strains) {
     if (!resume) series_.emplace((outdir / "series.csv").string(), output.energy);
     std::sort(fabric_strains_.begin(), fabric_strains_.end());
     if (!fabric_strains_.empty()) std::filesystem::create_directories(outdir / "fabric");
 }
 
 void RunRecorder::on_record(const Simulation& sim, const Stage& stage, bool stage_end) {
-    const bool loading = stage.kind() == StageKind::triaxial;
+    const bool loading = stage.loading();
     const double eps = stage.axial_strain(sim);
     bool write = stage_end || last_step_written_ < 0;
     if (output_.every > 0) {
         write = write || sim.step - last_step_written_ >= output_.every;
     } else if (loading) {
-        write = write || eps >= next_strain_;
+        write = write || eps >= next_strain_ || eps <= next_strain_down_;
     } else {
         write = write || sim.step - last_step_written_ >= 2000;
     }
     if (loading && !initial_) write = true;
     if (!write) return;
-    Record r =
-        make_record(sim, stage.name(), eps, stage.volumetric_strain(sim), unbalanced_force(sim));
+    Record r = make_record(sim, stage.name(), eps, stage.volumetric_strain(sim),
+                           unbalanced_force(sim), stage.axis());
     series_->write(r);
     last_step_written_ = sim.step;
+    if (stage.kind() == StageKind::oedometric && r.wall[stage.axis()] != 0.0)
+        k0_ = 0.5 * (r.wall[(stage.axis() + 1) % 3] + r.wall[(stage.axis() + 2) % 3]) /
+              r.wall[stage.axis()];
     if (loading) {
         if (!initial_) initial_ = r;
-        next_strain_ = eps + final_strain_ / 300.0;
+        next_strain_ = eps + stage.record_spacing();
+        next_strain_down_ = eps - stage.record_spacing();
         if (r.q > q_peak_) {
             q_peak_ = r.q;
             eps_at_peak_ = r.eps_axial;
@@ -126,9 +130,11 @@ void RunRecorder::save(ArchiveWriter& a) const {
     a.put<std::int64_t>(series_ ? series_->rows() : 0);
     put_record(a, last_);
     put_record(a, initial_);
-    for (double v :
-         {next_strain_, q_peak_, eps_at_peak_, additivity_max_, unbalanced_max_, fused_initial_})
+    for (double v : {next_strain_, next_strain_down_, q_peak_, eps_at_peak_, additivity_max_,
+                     unbalanced_max_, fused_initial_})
         a.put(v);
+    a.put<std::uint8_t>(k0_.has_value());
+    a.put(k0_.value_or(0.0));
     a.put(last_step_written_);
     a.put<std::uint8_t>(alpha7_.has_value());
     a.put(alpha7_.value_or(0.0));
@@ -142,9 +148,12 @@ void RunRecorder::load(ArchiveReader& a) {
     const auto rows = a.get<std::int64_t>();
     get_record(a, last_);
     get_record(a, initial_);
-    for (double* v : {&next_strain_, &q_peak_, &eps_at_peak_, &additivity_max_, &unbalanced_max_,
-                      &fused_initial_})
+    for (double* v : {&next_strain_, &next_strain_down_, &q_peak_, &eps_at_peak_, &additivity_max_,
+                      &unbalanced_max_, &fused_initial_})
         a.get(*v);
+    const bool has_k0 = a.get<std::uint8_t>() != 0;
+    const double k0 = a.get<double>();
+    k0_ = has_k0 ? std::optional<double>(k0) : std::nullopt;
     a.get(last_step_written_);
     const bool has7 = a.get<std::uint8_t>() != 0;
     const double a7 = a.get<double>();
@@ -192,6 +201,7 @@ nlohmann::json RunRecorder::finish(const Simulation& sim, const RunStats& stats,
     j["fused_meniscus_fraction_final"] = fused_meniscus_fraction(sim, contact_angle_);
     j["alpha_at_7pct"] = alpha7_ ? nlohmann::json(*alpha7_) : nlohmann::json(nullptr);
     j["alpha_at_15pct"] = alpha15_ ? nlohmann::json(*alpha15_) : nlohmann::json(nullptr);
+    if (k0_) j["k0"] = *k0_;
     if (last_) {
         j["eps_axial_final"] = last_->eps_axial;
         j["eps_vol_final"] = last_->eps_vol;

@@ -24,7 +24,7 @@ public:
     /// @param contact_angle_deg used to estimate filling angles for the fusion measure
     /// @param resume the series is opened by load() (truncated to the checkpoint, appended)
     RunRecorder(const std::filesystem::path& outdir, const OutputConfig& output,
-                double final_axial_strain, double contact_angle_deg, bool resume = false);
+                double contact_angle_deg, bool resume = false);
     /// The RunControl::on_record callback (call it every check interval or more often).
     void on_record(const Simulation& sim, const Stage& stage, bool stage_end);
     /// Extra per-record hook (fabric snapshots, VTK): called with every written record.
@@ -43,12 +43,13 @@ public:
 private:
     std::filesystem::path outdir_;
     OutputConfig output_;
-    double final_strain_;
     std::optional<SeriesWriter> series_;
     std::optional<Record> last_;
     std::optional<Record> initial_; ///< first record of the triaxial stage
     long last_step_written_ = -1;
-    double next_strain_ = 0.0;
+    double next_strain_ = 0.0;      ///< a loading stage writes a row at or above this strain
+    double next_strain_down_ = 0.0; ///< or at or below this one (extension, cycles)
+    std::optional<double> k0_;      ///< lateral / axial wall stress of the last oedometric row
     double q_peak_ = 0.0, eps_at_peak_ = 0.0;
     double additivity_max_ = 0.0, unbalanced_max_ = 0.0;
     std::optional<double> alpha7_, alpha15_;

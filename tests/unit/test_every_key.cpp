@@ -8,6 +8,7 @@
 #include "core/error.hpp"
 #include "io/dem_scenario.hpp"
 #include "io/model_scenario.hpp"
+#include "io/stage_list.hpp"
 #include "run/experiment.hpp"
 
 #include <algorithm>
@@ -142,6 +143,7 @@ TEST(EveryKey, RunKeysChangeTheEngineConfiguration) {
     for (const auto& k : special) EXPECT_TRUE(declared.count(k)) << k << " is no longer declared";
 
     for (const FieldSpec& f : fields) {
+        if (f.key.find("[].") != std::string::npos) continue; // [[stage]] keys: below
         SCOPED_TRACE(f.key);
         Parameters p(fields);
         // The reference the key's effect is measured against: the defaults, except where the
@@ -241,6 +243,56 @@ TEST(EveryKey, RunKeysChangeTheEngineConfiguration) {
         // periods); the run configuration must also reach what the engine builds.
         if (in_run) {
             EXPECT_NE(engine_view(c), reference_view) << "converted but never read";
+        }
+    }
+}
+
+// Every [[stage]] key that a kind reads changes that stage (its settings or target), and a key
+// that a kind does not read is refused naming the entry and the key.
+TEST(EveryKey, StageKeysChangeTheirStage) {
+    const std::vector<FieldSpec>& fields = dem_fields();
+    const auto spec_of = [&](const std::string& key) {
+        return *std::find_if(fields.begin(), fields.end(),
+                             [&](const FieldSpec& f) { return f.key == "stage[]." + key; });
+    };
+    std::set<std::string> read_somewhere;
+    for (const StageKindInfo& kind : stage_kinds()) {
+        SCOPED_TRACE(kind.kind);
+        const auto config = [&](const Parameters::ListEntry& entry) {
+            Parameters p(fields);
+            p.set("capillary.mode", std::string(kind.kind == "wetting" ? "suction" : "dry"));
+            p.set_list("stage", {entry});
+            return to_dem_config(p);
+        };
+        Parameters::ListEntry base{{"kind", kind.kind}};
+        if (kind.kind == "cyclic") base["amplitude"] = 0.01; // required
+        const std::string base_view = engine_view(config(base));
+        for (const std::string& key : kind.keys) {
+            SCOPED_TRACE(key);
+            read_somewhere.insert(key);
+            Parameters::ListEntry entry = base;
+            entry[key] = key == "amplitude" ? FieldValue(0.02) : other_value(spec_of(key));
+            EXPECT_NE(engine_view(config(entry)), base_view) << "read by no stage";
+        }
+        for (const FieldSpec& f : fields) {
+            if (f.key.rfind("stage[].", 0) != 0) continue;
+            const std::string key = f.key.substr(8);
+            if (key == "kind" ||
+                std::find(kind.keys.begin(), kind.keys.end(), key) != kind.keys.end())
+                continue;
+            Parameters::ListEntry entry = base;
+            entry[key] = other_value(f);
+            try {
+                (void)config(entry);
+                ADD_FAILURE() << key << " accepted by a " << kind.kind << " stage";
+            } catch (const InputError& e) {
+                EXPECT_EQ(e.field(), "stage[1]." + key);
+            }
+        }
+    }
+    for (const FieldSpec& f : fields) {
+        if (f.key.rfind("stage[].", 0) == 0 && f.key != "stage[].kind") {
+            EXPECT_TRUE(read_somewhere.count(f.key.substr(8))) << f.key << " is read by no kind";
         }
     }
 }

@@ -9,8 +9,8 @@
 // rate control can promise that; it can keep a margin for them, which is what is checked
 // (docs/decisions/adaptive-strain-rate.md). The former control (band [0.4, 0.7], braking hard
 // only above the tolerance) fails on this dry sample: median 0.42, 90th percentile 0.74.
+#include "drivers/axial_loading.hpp"
 #include "drivers/equilibrium.hpp"
-#include "drivers/stages.hpp"
 #include "io/dem_scenario.hpp"
 #include "run/experiment.hpp"
 
@@ -42,7 +42,7 @@ void expect_quasi_static(const std::string& mode) {
         if (stage.kind() == StageKind::triaxial) shear.push_back(unbalanced_force(s));
     };
     protocol.run(sim, rc);
-    const auto* triaxial = dynamic_cast<const TriaxialCompression*>(protocol.stages().back().get());
+    const auto* triaxial = dynamic_cast<const AxialLoading*>(protocol.stages().back().get());
     ASSERT_NE(triaxial, nullptr);
     ASSERT_GT(shear.size(), 1000u);
     std::sort(shear.begin(), shear.end());
