@@ -84,3 +84,82 @@ TEST(DemScenario, UnstableTimeStepIsRejected) {
     EXPECT_NE(out.find("numerics.time_step"), std::string::npos) << out;
     EXPECT_NE(out.find("critical time step"), std::string::npos) << out;
 }
+
+namespace {
+/// The field of the InputError that converting `toml` (with --set `sets`) throws, "" if none.
+std::string stage_error(const std::string& toml, const std::vector<std::string>& sets = {}) {
+    io::Parameters p(io::dem_fields());
+    try {
+        p.load_string(toml);
+        for (const auto& s : sets) p.apply_set(s);
+        (void)io::to_dem_config(p);
+    } catch (const InputError& e) {
+        return e.field();
+    }
+    return "";
+}
+} // namespace
+
+TEST(DemScenario, StageListIsReadResolvedAndRoundTrips) {
+    io::Parameters p(io::dem_fields());
+    p.load_string(R"(
+[protocol]
+confining_pressure = 20000.0
+final_axial_strain = 0.1
+[capillary]
+mode = "dry"
+[[stage]]
+kind = "isotropic"
+[[stage]]
+kind = "triaxial"
+axis = "z"
+strain = -0.05
+[[stage]]
+kind = "hold"
+steps = 100
+)");
+    p.apply_set("stage[2].rate=0.25");
+    const DemConfig c = io::to_dem_config(p);
+    ASSERT_EQ(c.stages.size(), 3u);
+    EXPECT_EQ(c.stages[0].kind, "isotropic");
+    EXPECT_EQ(c.stages[0].stress, 20000.0); // protocol.confining_pressure
+    EXPECT_EQ(c.stages[1].axis, 2);
+    EXPECT_EQ(c.stages[1].strain, -0.05);
+    EXPECT_EQ(c.stages[1].lateral_stress, 20000.0);
+    EXPECT_EQ(c.stages[1].rate, 0.25);
+    EXPECT_EQ(c.stages[2].steps, 100);
+    // The resolved scenario carries the list: read back, the same configuration.
+    io::Parameters back(io::dem_fields());
+    back.load_string(p.to_toml());
+    EXPECT_EQ(io::to_dem_config(back), c);
+    // Without a list: none (the paper's protocol is made from the protocol.* keys).
+    EXPECT_TRUE(io::default_dem_config().stages.empty());
+}
+
+TEST(DemScenario, BadStageListsNameTheEntryAndKey) {
+    const std::string dry = "[capillary]\nmode = \"dry\"\n";
+    EXPECT_EQ(stage_error(dry + "[[stage]]\nstrain = 0.1\n"), "stage[1].kind");
+    EXPECT_EQ(stage_error(dry + "[[stage]]\nkind = \"shear\"\n"), "stage[1].kind");
+    EXPECT_EQ(stage_error(dry + "[[stage]]\nkind = \"isotropic\"\n[[stage]]\nkind = "
+                                "\"triaxial\"\nstrian = 0.1\n"),
+              "stage[2].strian");
+    EXPECT_EQ(stage_error(dry + "[[stage]]\nkind = \"isotropic\"\nstrain = 0.1\n"),
+              "stage[1].strain"); // not read by an isotropic stage
+    EXPECT_EQ(stage_error(dry + "[[stage]]\nkind = \"triaxial\"\nstrain = 0.0\n"),
+              "stage[1].strain");
+    EXPECT_EQ(stage_error(dry + "[[stage]]\nkind = \"triaxial\"\nstrain = 0.9\n"),
+              "stage[1].strain");
+    EXPECT_EQ(stage_error(dry + "[[stage]]\nkind = \"triaxial\"\naxis = \"w\"\n"), "stage[1].axis");
+    EXPECT_EQ(stage_error(dry + "[[stage]]\nkind = \"cyclic\"\n"), "stage[1].amplitude");
+    EXPECT_EQ(stage_error(dry + "[[stage]]\nkind = \"hold\"\nsteps = 10\ntime = 1.0\n"),
+              "stage[1].time");
+    EXPECT_EQ(stage_error(dry + "[[stage]]\nkind = \"wetting\"\n"), "stage[1].kind");
+    EXPECT_EQ(stage_error("[[stage]]\nkind = \"isotropic\"\n"), "stage") // wet, no wetting
+        << "a wet run without a wetting stage";
+    EXPECT_EQ(stage_error("stage = 3\n"), "stage");
+    EXPECT_EQ(stage_error(dry + "[[stage]]\nkind = \"isotropic\"\n", {"stage[2].stress=1e4"}),
+              "stage[2].stress");
+    EXPECT_EQ(stage_error(dry + "[[stage]]\nkind = \"isotropic\"\n", {"stage[1].stress=-5"}),
+              "stage[1].stress");
+    EXPECT_EQ(stage_error(dry + "[[stage]]\nkind = \"isotropic\"\n"), "");
+}
