@@ -121,8 +121,16 @@ model::DemCurves read_dem_run(const std::filesystem::path& dir) {
     if (std::filesystem::exists(dir / "scenario.resolved.toml")) {
         try {
             const auto tbl = toml::parse_file((dir / "scenario.resolved.toml").string());
+            // A [[stage]] list's last triaxial stage sets its own lateral stress; else the
+            // protocol's confining pressure is the triaxial's.
             if (auto v = tbl["protocol"]["confining_pressure"].value<double>())
                 run.confining_pressure = *v;
+            if (const auto* stages = tbl["stage"].as_array())
+                for (const auto& st : *stages)
+                    if (const auto* stage = st.as_table();
+                        stage && (*stage)["kind"].value<std::string>() == std::string("triaxial"))
+                        if (auto v = (*stage)["lateral_stress"].value<double>())
+                            run.confining_pressure = *v;
             if (auto v = tbl["capillary"]["mode"].value<std::string>()) mode = *v;
         } catch (const toml::parse_error& e) {
             throw InputError((dir / "scenario.resolved.toml").string(),

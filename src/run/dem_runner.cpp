@@ -279,7 +279,14 @@ nlohmann::json DemRunner::finish_unguarded() {
     }
     extra["adaptive_strain_rate"] = config_.axial_strain_rate <= 0.0;
     extra["capillary_mode"] = config_.capillary_mode;
-    extra["confining_pressure"] = config_.confining_pressure;
+    // The lateral stress of the last triaxial stage (a [[stage]] list may set its own).
+    double confining = config_.confining_pressure;
+    for (const auto& s : config_.stages)
+        if (s.kind == "triaxial") confining = s.lateral_stress;
+    extra["confining_pressure"] = confining;
+    nlohmann::json stages = nlohmann::json::array();
+    for (const auto& s : protocol_.stages()) stages.push_back(s->name());
+    extra["stages"] = stages;
     extra["state_hash"] = fmt::format("{:016x}", state_hash(sim_));
     if (progress_line_open_ && options_.progress) *options_.progress << "\n";
     progress_line_open_ = false;

@@ -120,5 +120,15 @@ TEST(ModelDemReader, SelectsTriaxialRowsWithAndWithoutStageColumn) {
     EXPECT_DOUBLE_EQ(run.confining_pressure, 30000);
     EXPECT_FALSE(run.wet);
     EXPECT_DOUBLE_EQ(run.porosity_initial, 0.39);
+    {
+        // A [[stage]] list's triaxial stage sets its own lateral stress: the last one counts.
+        std::ofstream t(dir / "scenario.resolved.toml");
+        t << "[protocol]\nconfining_pressure = 30000.0\n[capillary]\nmode = \"dry\"\n"
+             "[[stage]]\nkind = \"triaxial\"\nlateral_stress = 20000.0\n"
+             "[[stage]]\nkind = \"unload\"\nlateral_stress = 5000.0\n"
+             "[[stage]]\nkind = \"triaxial\"\nlateral_stress = 45000.0\n";
+    }
+    run = io::read_dem_run(dir);
+    EXPECT_DOUBLE_EQ(run.confining_pressure, 45000);
     std::filesystem::remove_all(dir);
 }
