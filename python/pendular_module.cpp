@@ -66,8 +66,22 @@ io::Parameters make_params(const std::vector<io::FieldSpec>& specs, const std::s
                            const py::dict& values) {
     io::Parameters p(specs);
     if (!file.empty()) p.load_file(file);
-    for (const auto& [k, v] : values)
-        p.apply_set(key_of(k.cast<std::string>()) + "=" + to_toml_value(v));
+    for (const auto& [k, v] : values) {
+        const std::string key = k.cast<std::string>();
+        if (key == "stages") {
+            // stages=[{"kind": "isotropic"}, {"kind": "triaxial", "strain": 0.1}]: the
+            // scenario's [[stage]] tables, replacing the file's (the same checks).
+            std::string text;
+            for (const auto& stage : v.cast<py::sequence>()) {
+                text += "[[stage]]\n";
+                for (const auto& [sk, sv] : stage.cast<py::dict>())
+                    text += sk.cast<std::string>() + " = " + to_toml_value(sv) + "\n";
+            }
+            p.load_string(text.empty() ? "stage = []\n" : text, "stages");
+            continue;
+        }
+        p.apply_set(key_of(key) + "=" + to_toml_value(v));
+    }
     return p;
 }
 
@@ -196,7 +210,9 @@ PYBIND11_MODULE(pendular, m) {
     py::class_<PyRun>(m, "Run", R"doc(A DEM run into an output folder, as `pendular run`.
 
 Run(outdir, scenario="", threads=0, **keys): keys as keywords with '__' for dots
-(sample__spheres=150) or a dict: Run(outdir, **{"sample.spheres": 150}).
+(sample__spheres=150) or a dict: Run(outdir, **{"sample.spheres": 150}); stages=[{"kind":
+"isotropic"}, {"kind": "triaxial", "strain": 0.1}] gives the [[stage]] list
+(docs/stress-paths.md).
 Array properties are zero-copy views into the engine (valid until the next run call, which
 may reallocate them); `branches` and `contact_forces` are computed copies.)doc")
         .def(py::init([](const std::string& outdir, const std::string& scenario, int threads,

@@ -28,7 +28,7 @@ import sys
 
 import matplotlib.pyplot as plt
 
-from . import style  # noqa: F401  (Agg backend)
+from . import style  # the Agg backend first
 from ._csv import read_columns
 
 # Case folder -> (label, colour, line style), in the order of the table and the legend.
@@ -138,18 +138,6 @@ def table(rows):
     return "\n".join(lines) + "\n"
 
 
-def shrink(png):
-    """Re-save with a 64-colour palette (a third of the size, no visible change), when
-    Pillow is there (it comes with Debian's matplotlib)."""
-    try:
-        from PIL import Image
-    except ImportError:
-        return
-    with Image.open(png) as im:
-        small = im.convert("RGB").quantize(colors=64, method=Image.Quantize.MEDIANCUT)
-    small.save(png, optimize=True)
-
-
 def main(argv):
     results, outdir = argv[1], argv[2]
     os.makedirs(outdir, exist_ok=True)
@@ -178,7 +166,7 @@ def main(argv):
                  fontsize=10)
     png = os.path.join(outdir, "contact_laws_triaxial.png")
     style.save(fig, png)
-    shrink(png)
+    style.shrink(png)
     md = table([(label, r) for label, _, _, r in found])
     with open(os.path.join(results, "contact_laws_table.md"), "w") as f:
         f.write(md)

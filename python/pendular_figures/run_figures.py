@@ -5,7 +5,7 @@ import sys
 
 import numpy as np
 
-from . import style
+from . import stress_path, style
 from .series import read_fabric, read_series, triaxial, write_csv
 
 KPA = 1e-3
@@ -108,6 +108,15 @@ def polar_fabric(snapshots, kind, figdir, name, title):
         write_csv(os.path.join(figdir, name + ".csv"), {"theta_mid_deg": theta, **rows})
 
 
+def is_paper_protocol(outdir):
+    """True when the run's stages are the paper's (one triaxial stage, nothing after it): its
+    stress path is the triaxial's, already in deviator_volumetric.png."""
+    stages = [str(s) for s in read_series(outdir)["stage"]]
+    loading = [s for s in dict.fromkeys(stages)
+               if s in stress_path.LOADING or s in ("unload", "hold")]
+    return loading == ["triaxial"] and stages[-1] == "triaxial"
+
+
 def main(argv):
     if len(argv) != 1:
         print("usage: python3 -m pendular_figures.run_figures OUTDIR", file=sys.stderr)
@@ -115,8 +124,13 @@ def main(argv):
     outdir = argv[0]
     figdir = os.path.join(outdir, "figures")
     os.makedirs(figdir, exist_ok=True)
+    # A [[stage]] list's path past the preparation (docs/stress-paths.md), when it has one.
+    path_drawn = not is_paper_protocol(outdir) and stress_path.draw(outdir, figdir)
     t = triaxial(read_series(outdir))
     if len(t["eps_axial"]) == 0:
+        if path_drawn:
+            print(f"figures written to {figdir}")
+            return 0
         print(f"{outdir}: no triaxial rows in series.csv", file=sys.stderr)
         return 1
     fig4_axial_stresses(t, figdir)

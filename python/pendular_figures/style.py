@@ -16,3 +16,15 @@ def save(fig, path):
     fig.tight_layout()
     fig.savefig(path, dpi=100)
     plt.close(fig)
+
+
+def shrink(png):
+    """Re-save with a 64-colour palette (a third of the size, no visible change), when
+    Pillow is there (it comes with Debian's matplotlib): for the figures kept in docs/."""
+    try:
+        from PIL import Image
+    except ImportError:
+        return
+    with Image.open(png) as im:
+        small = im.convert("RGB").quantize(colors=64, method=Image.Quantize.MEDIANCUT)
+    small.save(png, optimize=True)

@@ -270,7 +270,7 @@ void Parameters::load_string(const std::string& text, const std::string& origin)
         const std::string name(k.str());
         if (!list_specs_.count(name)) continue;
         const auto* arr = v.as_array();
-        if (!arr || !arr->is_array_of_tables())
+        if (!arr || (!arr->empty() && !arr->is_array_of_tables()))
             throw InputError(name, fmt::format("expected [[{}]] tables", name));
         std::vector<ListEntry> entries;
         for (std::size_t e = 0; e < arr->size(); ++e) {
