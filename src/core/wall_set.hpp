@@ -42,6 +42,12 @@ struct WallSet {
     double stress(int k) const { return force[k] / area(k); }
     /// Mean of the two opposite walls' stresses along an axis (Pa).
     double axis_stress(int axis) const { return 0.5 * (stress(2 * axis) + stress(2 * axis + 1)); }
+    /// Mean of the six walls' stresses (Pa), summed in wall order.
+    double mean_stress() const {
+        double s = 0.0;
+        for (int k = 0; k < count; ++k) s += stress(k);
+        return s / count;
+    }
     /// Puts every wall under velocity control at rest.
     void fix_all();
     /// Puts every wall under stress control at `stress` (Pa).

@@ -8,14 +8,6 @@
 
 namespace pendular::drivers {
 
-namespace {
-double mean_wall_stress(const WallSet& w) {
-    double s = 0.0;
-    for (int k = 0; k < WallSet::count; ++k) s += w.stress(k);
-    return s / WallSet::count;
-}
-} // namespace
-
 double AxialLoading::record_spacing() const {
     // 300 rows over a monotonic test, 50 per quarter cycle of a cyclic one.
     return spec_.kind == StageKind::cyclic ? spec_.amplitude / 50.0
@@ -26,7 +18,7 @@ void AxialLoading::begin(Simulation& sim) {
     const int ax = spec_.axis;
     h0_ = sim.walls.length(ax);
     v0_ = sim.walls.volume();
-    p_ = spec_.mean_stress > 0.0 ? spec_.mean_stress : mean_wall_stress(sim.walls);
+    p_ = spec_.mean_stress > 0.0 ? spec_.mean_stress : sim.walls.mean_stress();
     direction_ = spec_.kind != StageKind::cyclic && spec_.strain < 0.0 ? -1 : 1;
     reversals_ = cycles_done_ = 0;
     for (int k = 0; k < WallSet::count; ++k) {

@@ -7,11 +7,6 @@
 namespace pendular::drivers {
 
 namespace {
-double mean_wall_stress(const WallSet& w) {
-    double s = 0.0;
-    for (int k = 0; k < WallSet::count; ++k) s += w.stress(k);
-    return s / WallSet::count;
-}
 void set_friction(Simulation& sim, double deg) {
     ContactParams p = sim.contact->params();
     p.friction_angle = deg;
@@ -56,7 +51,7 @@ void RadiusGrowth::advance(Simulation& sim) {
     double r_mean = 0.0;
     for (double r : p.radius) r_mean += r;
     r_mean /= double(p.size());
-    const double error = target_ - mean_wall_stress(sim.walls);
+    const double error = target_ - sim.walls.mean_stress();
     rate_ = stiffness > 0.0 ? fraction_per_step * error * area / (stiffness * r_mean) : max_rate;
     rate_ = std::clamp(rate_, -max_rate, max_rate);
     const double factor = 1.0 + rate_;
@@ -67,7 +62,7 @@ void RadiusGrowth::advance(Simulation& sim) {
 bool RadiusGrowth::check(Simulation& sim, const StageCheck& c) {
     // Fixed walls cannot make the stress isotropic: the mean stress is the target here; the
     // servo stage that follows brings each wall to it.
-    return std::abs(mean_wall_stress(sim.walls) - target_) <= stress_tol_ * target_ &&
+    return std::abs(sim.walls.mean_stress() - target_) <= stress_tol_ * target_ &&
            c.unbalanced < tol_;
 }
 
@@ -82,7 +77,7 @@ std::string RadiusGrowth::settings() const {
 }
 
 double RadiusGrowth::progress(const Simulation& sim) const {
-    return std::clamp(mean_wall_stress(sim.walls) / target_, 0.0, 1.0);
+    return std::clamp(sim.walls.mean_stress() / target_, 0.0, 1.0);
 }
 
 std::string RadiusGrowth::state(const Simulation& sim) const {
