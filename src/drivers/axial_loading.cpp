@@ -43,6 +43,8 @@ void AxialLoading::begin(Simulation& sim) {
     for (double r : sim.particles.radius) d_mean += 2.0 * r;
     d_mean /= double(sim.particles.size());
     rate_cap_ = 1e-3 / (d_mean * std::sqrt(sim.particles.density / pressure));
+    d_mean_ = d_mean;
+    inertial_max_ = 0.0;
     rate_ = spec_.rate > 0.0 ? spec_.rate : 0.05 * rate_cap_;
     rate_min_used_ = rate_max_used_ = rate_;
 }
@@ -79,6 +81,9 @@ bool AxialLoading::check(Simulation& sim, const StageCheck& c) {
         rate_min_used_ = std::min(rate_min_used_, rate_);
         rate_max_used_ = std::max(rate_max_used_, rate_);
     }
+    if (const double p = sim.walls.mean_stress(); p > 0.0)
+        inertial_max_ =
+            std::max(inertial_max_, rate_ * d_mean_ * std::sqrt(sim.particles.density / p));
     const double eps = axial_strain(sim);
     if (spec_.kind != StageKind::cyclic)
         return direction_ > 0 ? eps >= spec_.strain : eps <= spec_.strain;
@@ -135,14 +140,17 @@ std::string AxialLoading::state(const Simulation& sim) const {
 }
 
 void AxialLoading::save(ArchiveWriter& a) const {
-    for (double v : {h0_, v0_, rate_, rate_cap_, rate_min_used_, rate_max_used_, p_}) a.put(v);
+    for (double v :
+         {h0_, v0_, rate_, rate_cap_, rate_min_used_, rate_max_used_, p_, d_mean_, inertial_max_})
+        a.put(v);
     a.put(std::int64_t(direction_));
     a.put(std::int64_t(reversals_));
     a.put(std::int64_t(cycles_done_));
 }
 
 void AxialLoading::load(ArchiveReader& a, Simulation&, bool) {
-    for (double* v : {&h0_, &v0_, &rate_, &rate_cap_, &rate_min_used_, &rate_max_used_, &p_})
+    for (double* v : {&h0_, &v0_, &rate_, &rate_cap_, &rate_min_used_, &rate_max_used_, &p_,
+                      &d_mean_, &inertial_max_})
         a.get(*v);
     direction_ = int(a.get<std::int64_t>());
     reversals_ = long(a.get<std::int64_t>());

@@ -57,6 +57,10 @@ public:
     double mean_stress() const { return p_; }
     /// Cycles completed (cyclic).
     long cycles_done() const { return cycles_done_; }
+    /// Largest inertial number I = rate d sqrt(rho / p) at the checks so far (d the mean
+    /// diameter, rho the grains' density, p the mean wall stress): below 1e-3 is quasi-static
+    /// (GDR MiDi 2004).
+    double inertial_number_max() const { return inertial_max_; }
     void save(ArchiveWriter& a) const override;
     void load(ArchiveReader& a, Simulation&, bool) override;
 
@@ -70,6 +74,7 @@ private:
     int direction_ = 1;    ///< +1: the walls approach (compression), -1: they part
     long reversals_ = 0;   ///< cyclic: turns at +amplitude and -amplitude so far
     long cycles_done_ = 0; ///< cyclic: returns to zero strain after both turns
+    double d_mean_ = 0.0, inertial_max_ = 0.0;
 };
 
 } // namespace pendular::drivers

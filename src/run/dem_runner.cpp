@@ -285,8 +285,14 @@ nlohmann::json DemRunner::finish_unguarded() {
         if (s.kind == "triaxial") confining = s.lateral_stress;
     extra["confining_pressure"] = confining;
     nlohmann::json stages = nlohmann::json::array();
-    for (const auto& s : protocol_.stages()) stages.push_back(s->name());
+    double inertial = 0.0;
+    for (const auto& s : protocol_.stages()) {
+        stages.push_back(s->name());
+        if (const auto* loading = dynamic_cast<const AxialLoading*>(s.get()))
+            inertial = std::max(inertial, loading->inertial_number_max());
+    }
     extra["stages"] = stages;
+    extra["inertial_number_max"] = inertial;
     extra["state_hash"] = fmt::format("{:016x}", state_hash(sim_));
     if (progress_line_open_ && options_.progress) *options_.progress << "\n";
     progress_line_open_ = false;

@@ -182,6 +182,11 @@ TEST(StressPaths, ConstantMeanStress) {
     EXPECT_GT(q_end, 0.5 * p0);
     // The lateral walls carry (3 p - s1) / 2 each, not the confining stress.
     EXPECT_LT(r.at(r.size() - 1, "wall_xx"), 0.9 * p0);
+    // The adaptive rate's ceiling is I = 1e-3 at the stage's p, which holds within 1 %.
+    const double inertial = run.finish()["inertial_number_max"];
+    std::printf("[ measured ] constant_p: largest inertial number %.3g\n", inertial);
+    EXPECT_GT(inertial, 1e-5);
+    EXPECT_LE(inertial, 1.01e-3);
 }
 
 TEST(StressPaths, TrueTriaxialHoldsPAndB) {
