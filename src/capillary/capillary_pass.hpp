@@ -17,7 +17,7 @@
 /// states, so the result is the same for any thread count.
 #include "capillary/bridge_law.hpp"
 #include "capillary/wall_bridge_law.hpp"
-#include "contact/force_pass.hpp"
+#include "contact/contact_force_pass.hpp"
 #include "core/error.hpp"
 #include "core/thread_balance.hpp"
 
@@ -110,7 +110,14 @@ public:
 };
 
 /// The pass, for a mode (SuctionMode or VolumeMode).
-template <class Mode> class CapillaryPass final : public BridgePass {
+///
+/// Two ways to run it, with the same bits: compute() after the contact pass, adding to the
+/// stored loads that the gather then sums (the reference), or, through SummedPairForces,
+/// inside the contact pass's blocks, whose sums take the bridges' forces (a wet step at the
+/// cost of a dry one). The second needs a bridge's creation to depend on its pair alone: not
+/// under redistribution once the supply is closed, where new bridges draw on the films in
+/// pair order.
+template <class Mode> class CapillaryPass final : public BridgePass, public SummedPairForces {
 public:
     /// @param range largest rupture gap of any pair of the sample (m): the neighbour cutoff
     /// @param redistribute volume control: conserve the water (CapillaryPassSpec)
@@ -122,6 +129,8 @@ public:
 
     std::string name() const override { return "capillary"; }
     double range(const ParticleStore&) const override { return range_; }
+    /// Bridges form at contact, or within the creation gap while wetting.
+    double free_range(const ParticleStore&) const override { return std::max(0.0, creation_gap_); }
     double wall_range(const ParticleStore&) const override { return wall_ ? wall_range_ : 0.0; }
 
     /// Sphere-wall menisci, serially over the (short) candidate list: a meniscus forms where a
@@ -293,6 +302,93 @@ public:
         if (any) apply_events(p, t);
     }
 
+    SummedPairForces* summed_forces() override {
+        return redistribute_ && !supply_open_ ? nullptr : this;
+    }
+
+    void add_to_loads(ContactTable& t) const override {
+        const std::size_t n = t.size();
+#pragma omp parallel for schedule(static)
+        for (std::size_t c = 0; c < n; ++c) t.load[c].force -= t.f_cap[c] * t.normal[c];
+    }
+
+    void begin_summed(const ParticleStore&, ContactTable& t, int threads) override {
+        if (t.generation != generation_) compact(t);
+        deferred_.resize(std::size_t(threads));
+        for (auto& list : deferred_) list.clear();
+    }
+
+    /// compute()'s sweep on the contact pass's block, at the gaps it just computed: the same
+    /// forces; a bridge that forms gets its law state here (the pair's alone) and its force
+    /// at once; creations and ruptures are recorded for end_summed() (this thread's blocks
+    /// come in pair order, and the threads' ranges too).
+    void block_forces(const ParticleStore& p, ContactTable& t, std::size_t begin, std::size_t count,
+                      const double* gap, double* f, int thread) override {
+        const double creation = creation_gap_;
+        std::vector<Deferred>& deferred = deferred_[std::size_t(thread)];
+        for (std::size_t k0 = 0; k0 < count; k0 += sweep) {
+            const std::size_t k1 = std::min(count, k0 + sweep);
+            std::array<std::uint8_t, sweep> stretched;
+            std::size_t n_stretched = 0;
+            int events = 0;
+            for (std::size_t k = k0; k < k1; ++k) {
+                const std::size_t c = begin + k;
+                const bool bridged = t.bridge[c] != 0;
+                const bool broken = bridged & (gap[k] > t.rupture_gap[c]);
+                const bool holds = bridged & !broken;
+                stretched[n_stretched] = static_cast<std::uint8_t>(k - k0);
+                n_stretched += holds & (gap[k] > 0.0);
+                f[k] = (holds & (gap[k] <= 0.0)) ? t.f_cap_contact[c] : 0.0;
+                events |= int(broken) | int(!bridged & (gap[k] <= creation));
+            }
+            for (std::size_t q = 0; q < n_stretched; ++q) {
+                const std::size_t k = k0 + stretched[q];
+                f[k] = Mode::eval_force(states_[t.bridge_slot[begin + k]], gap[k]);
+            }
+            if (events)
+                for (std::size_t k = k0; k < k1; ++k) {
+                    const std::size_t c = begin + k;
+                    if (t.bridge[c]) {
+                        if (gap[k] > t.rupture_gap[c]) deferred.push_back({c, false, {}, 0.0});
+                    } else if (gap[k] <= creation) {
+                        Deferred d{c, true, mode_.create(p.radius[t.i[c]], p.radius[t.j[c]]), 0.0};
+                        if (gap[k] > Mode::rupture_gap(d.state)) continue; // beyond its reach
+                        const BridgeSample s = Mode::eval(d.state, gap[k]);
+                        f[k] = s.force;
+                        d.volume = s.volume;
+                        deferred.push_back(d);
+                    }
+                }
+            std::copy(f + k0, f + k1, t.f_cap.data() + begin + k0);
+        }
+    }
+
+    /// The creations and ruptures of the pass, in pair order (apply_event's bookkeeping).
+    void end_summed(const ParticleStore& p, ContactTable& t) override {
+        for (const auto& list : deferred_)
+            for (const Deferred& d : list) {
+                const std::size_t c = d.pair;
+                if (!d.creates) {
+                    if constexpr (std::is_same_v<Mode, VolumeMode>)
+                        if (redistribute_)
+                            give_to_films(p, t.i[c], t.j[c], states_[t.bridge_slot[c]].volume);
+                    t.bridge[c] = 0;
+                    t.bridge_volume[c] = 0.0;
+                    free_.push_back(t.bridge_slot[c]);
+                    ++ruptured_;
+                    continue;
+                }
+                const std::uint32_t slot = take_slot();
+                states_[slot] = d.state;
+                t.bridge[c] = 1;
+                t.bridge_slot[c] = slot;
+                t.rupture_gap[c] = Mode::rupture_gap(d.state);
+                t.f_cap_contact[c] = Mode::eval_force(d.state, 0.0);
+                t.bridge_volume[c] = d.volume;
+                ++created_;
+            }
+    }
+
     std::array<Mat3, 3> stress_split(const ParticleStore& p, const ContactTable& t) const override {
         mode_.law->require_profile();
         const std::size_t n = t.size();
@@ -360,6 +456,16 @@ private:
         return it->second.second;
     }
     static constexpr std::size_t block = 256;
+    /// block_forces() sweeps the contact pass's blocks by this many pairs at most.
+    static constexpr std::size_t sweep = 64;
+    /// A creation (with its law state and volume at the step's gap) or a rupture that
+    /// block_forces() found, applied by end_summed().
+    struct Deferred {
+        std::size_t pair;
+        bool creates;
+        typename Mode::Pair state;
+        double volume;
+    };
 
     /// After a neighbour rebuild: lay the law states out in pair order, so that the per-step
     /// loop reads them sequentially (random slots cost a cache miss per bridge).
@@ -413,14 +519,7 @@ private:
             if (t.gap[c] > rupture) { // wetting with a creation gap beyond this pair's reach
                 if (taken > 0.0) give_to_films(p, i, j, taken);
             } else {
-                std::uint32_t slot;
-                if (!free_.empty()) {
-                    slot = free_.back();
-                    free_.pop_back();
-                } else {
-                    slot = static_cast<std::uint32_t>(states_.size());
-                    states_.emplace_back();
-                }
+                const std::uint32_t slot = take_slot();
                 states_[slot] = state;
                 const BridgeSample s = Mode::eval(states_[slot], t.gap[c]);
                 t.bridge[c] = 1;
@@ -433,6 +532,17 @@ private:
                 ++created_;
             }
         }
+    }
+
+    /// A free law-state slot (the last one freed, or a new one).
+    std::uint32_t take_slot() {
+        if (free_.empty()) {
+            states_.emplace_back();
+            return static_cast<std::uint32_t>(states_.size() - 1);
+        }
+        const std::uint32_t slot = free_.back();
+        free_.pop_back();
+        return slot;
     }
 
     /// A broken bridge's liquid to the films of its spheres, in proportion to their radii (the
@@ -482,6 +592,7 @@ private:
     mutable std::unordered_map<std::uint32_t, std::pair<double, BridgeCurve>> wall_curves_;
     long wall_created_ = 0, wall_ruptured_ = 0;
     ThreadBalance balance_; ///< per-thread ranges of blocks (results do not depend on them)
+    std::vector<std::vector<Deferred>> deferred_; ///< per thread: block_forces()'s events
 };
 
 /// What a run's capillary pass is built from (SI, theta in degrees).

@@ -8,7 +8,25 @@
 
 namespace pendular::contact {
 
-/// What a dry step runs in compute_summed()'s parallel region besides the pairs, so that the
+/// A later pass whose pair forces the contact pass adds up with its own (compute_summed()), so
+/// that a wet step, like a dry one, stores no pair load and gathers nothing: the capillary
+/// pass. Its forces are central attractions: on j, -f n (n the pair's normal from i to j).
+class SummedPairForces {
+public:
+    virtual ~SummedPairForces() = default;
+    /// Serial, before the parallel region of a pass with `threads` threads.
+    virtual void begin_summed(const ParticleStore& p, ContactTable& t, int threads) = 0;
+    /// On thread `thread`, for the pairs [begin, begin + count) (its blocks in pair order):
+    /// their attractions f[k] (N, >= 0) at the step's gaps gap[k] (m). Writes only those
+    /// pairs' own slots.
+    virtual void block_forces(const ParticleStore& p, ContactTable& t, std::size_t begin,
+                              std::size_t count, const double* gap, double* f, int thread) = 0;
+    /// Serial, after a pass that ran every block: what block_forces() deferred (bridge
+    /// creations and ruptures), in pair order.
+    virtual void end_summed(const ParticleStore& p, ContactTable& t) = 0;
+};
+
+/// What a step runs in compute_summed()'s parallel region besides the pairs, so that the
 /// step forks its threads once (a fork and join cost as much as the displacement check here).
 struct SummedStepHooks {
     /// Before any pair is touched, each thread counts the spheres of its range [first, last)
@@ -20,6 +38,8 @@ struct SummedStepHooks {
     /// must call publish_sums() on every sphere (each on the spheres it is about to update,
     /// while its lines are hot). Without `after`, the pass publishes them itself.
     std::function<void(int thread, int threads)> after;
+    /// A later pass's pair forces, added in the pass (a wet step); null: none (dry).
+    SummedPairForces* pair_forces = nullptr;
 };
 
 /// A contact-force pass: also computes each pair's geometry (normal, gap) for later passes.
@@ -31,7 +51,8 @@ public:
     virtual const ContactParams& params() const = 0;
     /// compute(), then each sphere's pair forces and torques summed into p.f and p.torque in
     /// the pass itself (the same sums as gather_pair_forces, to the bit), without storing the
-    /// pairs' loads: for a step where no later pass adds to them. Leaves t.loads_current false.
+    /// pairs' loads: for a step where no later pass adds to them, or whose later pass gives its
+    /// forces through hooks.pair_forces. Leaves t.loads_current false.
     void compute_summed(ParticleStore& p, ContactTable& t, double dt) {
         compute_summed(p, t, dt, SummedStepHooks{});
     }

@@ -96,6 +96,8 @@ public:
         beyond_.assign(std::size_t(max_threads), 0);
         last_foreign_.resize(std::size_t(max_threads));
         bool new_owners = plan_splits(t, n, n_blocks, max_threads);
+        SummedPairForces* const pair_forces = hooks.pair_forces;
+        if (pair_forces) pair_forces->begin_summed(p, t, max_threads);
         int used = 1;
         bool stopped = false;
 #pragma omp parallel
@@ -141,7 +143,8 @@ public:
                 const Sums sums{acc_.data(), owner_.data(), std::uint16_t(th), last_foreign};
                 const std::size_t first = block_split_[std::size_t(th)];
                 const std::size_t last = block_split_[std::size_t(th) + 1];
-                for (std::size_t b = first; b < last; ++b) run_block(p, t, dt, b, &sums);
+                for (std::size_t b = first; b < last; ++b)
+                    run_block(p, t, dt, b, &sums, pair_forces, th);
                 balance_.record(th, last - first, omp_get_wtime() - start);
                 barrier_.wait(nt);
                 // The straddling spheres, shared out evenly (they gather near the first
@@ -152,7 +155,8 @@ public:
                     const std::size_t k1 = list.size() * std::size_t(th + 1) / std::size_t(nt);
                     for (std::size_t k = k0; k < k1; ++k) {
                         const std::uint32_t s = list[k];
-                        sum_straddling(p, t, s, first_pair_of(t, std::size_t(owner_[s]) + 1));
+                        sum_straddling(p, t, s, first_pair_of(t, std::size_t(owner_[s]) + 1),
+                                       pair_forces != nullptr);
                     }
                 }
                 barrier_.wait(nt);
@@ -163,6 +167,7 @@ public:
             }
         }
         if (stopped) return false;
+        if (pair_forces) pair_forces->end_summed(p, t);
         balance_.update(used);
         t.loads_current = dashpots; // a dashpot's force is not in the table: loads stored
         return true;
@@ -255,7 +260,7 @@ private:
         double ri[block], rj[block];
         double gap[block];           ///< out
         std::uint8_t pair_of[block]; ///< out: pair (in the block) of lane k
-        std::uint64_t touching;      ///< out: bit k set if pair k touches
+        std::uint64_t touching; ///< out: bit k set if pair k is a lane (touches; wet: or is pulled)
     };
 
     struct Empty {};
@@ -285,8 +290,9 @@ private:
         double n_cross_f[3][block];
         double tqi[3][block], tqj[3][block];     ///< out (summed pass): arm (n x f) of i, of j
         double fn[block], cap[block], s2[block]; ///< normal force, Coulomb cap, |spring|^2
-        double cap2[block];                      ///< cap^2
-        std::uint8_t slide_of[block];            ///< lane of the k-th sliding pair
+        double attraction[block];     ///< a later pass's attraction (N, SummedPairForces), wet only
+        double cap2[block];           ///< cap^2
+        std::uint8_t slide_of[block]; ///< lane of the k-th sliding pair
         [[no_unique_address]] std::conditional_t<dashpots, DashpotLanes, Empty> dash;
         [[no_unique_address]] std::conditional_t<rolling, RollingLanes, Empty> roll;
     };
@@ -311,6 +317,10 @@ private:
     }
     static V plain(const Vec3& a) {
         return {a.x(), a.y(), a.z()};
+    }
+    /// a where keep holds, else zero (a select, not a product: a may be NaN).
+    static V kept(bool keep, V a) {
+        return {keep ? a.x : 0.0, keep ? a.y : 0.0, keep ? a.z : 0.0};
     }
 
     /// The threads' ranges of blocks (block_split_[u]: thread u's first; u = nt: the number
@@ -357,20 +367,30 @@ private:
     }
 
     /// One block of 64 pairs: geometry, law, pair table; then either the pairs' loads stored
-    /// (sums == nullptr) or the forces added to the spheres this thread owns.
+    /// (sums == nullptr) or the forces added to the spheres this thread owns. With
+    /// `pair_forces` (summed only), the later pass's attractions at the block's gaps join the
+    /// lanes: its pairs that do not touch run the kernel too, with no contact force, and every
+    /// lane's force on j becomes the contact force minus f n (what the later pass would have
+    /// subtracted from the stored load), so that the sums are the gather's to the bit.
     void run_block(const ParticleStore& p, ContactTable& t, double dt, std::size_t b,
-                   const Sums* sums) const {
+                   const Sums* sums, SummedPairForces* pair_forces = nullptr,
+                   int thread = 0) const {
         const std::size_t begin = b * block;
         const std::size_t count = std::min(block, t.size() - begin);
         Geometry g;
         Lanes l;
         gather_positions(p, t, begin, count, g);
         geometry_kernel(count, g);
-        const std::size_t touching = gather_touching(p, t, begin, count, g, l);
+        double attraction[block];
+        if (pair_forces) pair_forces->block_forces(p, t, begin, count, g.gap, attraction, thread);
+        const std::size_t touching =
+            gather_touching(p, t, begin, count, g, l, pair_forces ? attraction : nullptr);
         double* slip = track_slip_ ? &block_slip_[b] : nullptr;
         double* dashpot = track_slip_ && dashpots ? &block_dashpot_[b] : nullptr;
         const Extras extras{gamma_, roll_};
-        if (sums)
+        if (pair_forces)
+            kernel<true, true>(law_, extras, dt, touching, l, slip, dashpot);
+        else if (sums)
             kernel<true>(law_, extras, dt, touching, l, slip, dashpot);
         else
             kernel<false>(law_, extras, dt, touching, l, slip, dashpot);
@@ -454,7 +474,8 @@ private:
             load.force[a] = l.force[a][q];
             load.n_cross_f[a] = l.n_cross_f[a][q];
         }
-        load.half_overlap = 0.5 * l.overlap[q];
+        const double overlap = l.overlap[q];
+        load.half_overlap = overlap > 0.0 ? 0.5 * overlap : 0.0; // a wet lane may not touch
     }
 
     /// The load the kernel gave pair c (scatter's), from the pair table after the pass.
@@ -475,14 +496,14 @@ private:
     /// pairs below `later` (the next thread's first pair) in the pass; the terms of the pairs
     /// from `later` on come from the loads they stored, added in the same order as
     /// add_to_spheres and the gather (a pair that does not touch adds nothing, and its load
-    /// is stale).
+    /// is stale; with `attractions`, a pair that a later pass's force pulls adds that).
     void sum_straddling(const ParticleStore& p, const ContactTable& t, std::size_t s,
-                        std::size_t later) {
+                        std::size_t later, bool attractions) {
         SphereSum& acc = acc_[s];
         Vec3 f(acc.f[0], acc.f[1], acc.f[2]), tq(acc.t[0], acc.t[1], acc.t[2]);
         for (std::uint32_t k = t.csr_offset[s]; k < t.csr_offset[s + 1]; ++k) {
             const std::uint32_t e = t.csr_contact[k], c = ContactTable::csr_pair(e);
-            if (c < later || !(t.gap[c] < 0.0)) continue;
+            if (c < later || !(t.gap[c] < 0.0 || (attractions && t.f_cap[c] > 0.0))) continue;
             const PairLoad& l = t.load[c];
             if (ContactTable::csr_is_j(e))
                 f += l.force;
@@ -537,11 +558,14 @@ private:
     }
 
     /// Packs the touching pairs' inputs into lanes; returns how many there are. Branch-free:
-    /// touching and separated pairs interleave at random.
+    /// touching and separated pairs interleave at random. With `attraction` (a later pass's
+    /// forces on the block's pairs), the pairs it pulls join the lanes, touching or not.
     static std::size_t gather_touching(const ParticleStore& p, const ContactTable& t,
-                                       std::size_t begin, std::size_t count, Geometry& g,
-                                       Lanes& l) {
-        const std::uint64_t mask = g.touching = lanes::negative(g.gap, count);
+                                       std::size_t begin, std::size_t count, Geometry& g, Lanes& l,
+                                       const double* attraction = nullptr) {
+        std::uint64_t lanes_mask = lanes::negative(g.gap, count);
+        if (attraction) lanes_mask |= lanes::positive(attraction, count);
+        const std::uint64_t mask = g.touching = lanes_mask;
         const std::size_t m = lanes::list(mask, g.pair_of);
         std::size_t q = 0;
 #if defined(PENDULAR_SIMD_ROWS)
@@ -607,6 +631,8 @@ private:
 #endif
         if constexpr (Law::uses_previous_overlap)
             for (q = 0; q < m; ++q) l.previous_overlap[q] = -t.gap[begin + g.pair_of[q]];
+        if (attraction)
+            for (q = 0; q < m; ++q) l.attraction[q] = attraction[g.pair_of[q]];
         if constexpr (dashpots)
             for (q = 0; q < m; ++q) {
                 const std::size_t c = begin + g.pair_of[q];
@@ -642,7 +668,11 @@ private:
     /// times dt, from the velocities the step read). With dashpots, the normal force is the
     /// spring's plus -c_n v_n and a sticking contact adds -c_t v_t; with rolling resistance,
     /// the moment on j is turned with the plane, loaded by the relative rotation and capped.
-    template <bool torques>
+    /// `wet`: lanes may also be pairs that do not touch but that a later pass pulls
+    /// (SummedPairForces): they get no contact force, spring, moment or dissipation (selects:
+    /// the law's values there are not used, and may be NaN), and every lane's force on j is the
+    /// contact force minus the attraction along n; n x f and the torques stay the contact's.
+    template <bool torques, bool wet = false>
     static void kernel(const Law& law_ref, const Extras& extras, double dt, std::size_t count,
                        Lanes& l, double* slip, double* dashpot) {
         // Not `omp simd`: GCC 12 turns the loop's small structs into per-lane arrays under it
@@ -683,6 +713,17 @@ private:
                 l.dash.power_n[k] = cn * vn * vn;
                 l.dash.power_t[k] = ct * dot(vt, vt);
             }
+            const bool apart = wet && !(overlap > 0.0);
+            if constexpr (wet) {
+                fn = apart ? 0.0 : fn;
+                s = kept(!apart, s);
+                if constexpr (dashpots) {
+                    for (int a = 0; a < 3; ++a)
+                        l.dash.force_t[a][k] = apart ? 0.0 : l.dash.force_t[a][k];
+                    l.dash.power_n[k] = apart ? 0.0 : l.dash.power_n[k];
+                    l.dash.power_t[k] = apart ? 0.0 : l.dash.power_t[k];
+                }
+            }
             const double cap = dashpots ? law.slip_limit(fn > 0.0 ? fn : 0.0) : law.slip_limit(fn);
             s.to_lane(l.shear, k);
             l.fn[k] = fn;
@@ -697,6 +738,7 @@ private:
                 const double kr =
                     x.roll.stiffness(law.normal_stiffness(l.ri[k], l.rj[k], overlap), rs);
                 m = RollingResistance::elastic(m, kr, dtheta);
+                if constexpr (wet) m = kept(!apart, m);
                 m.to_lane(l.roll.moment, k);
                 const double limit = x.roll.limit(fn, rs);
                 l.roll.kr[k] = kr;
@@ -737,8 +779,9 @@ private:
             const V n = V::lane(l.n, k);
             V f = l.fn[k] * n + V::lane(l.shear, k);
             if constexpr (dashpots) f = f + V::lane(l.dash.force_t, k);
-            f.to_lane(l.force, k);
             const V nf = cross(n, f);
+            if constexpr (wet) f = f - l.attraction[k] * n;
+            f.to_lane(l.force, k);
             nf.to_lane(l.n_cross_f, k);
             if constexpr (torques) { // minus the torques: arm = radius - overlap / 2, as the gather
                 const double half_overlap = 0.5 * l.overlap[k];

@@ -41,6 +41,20 @@ inline std::uint64_t negative(const double* a, std::size_t count) {
     return mask;
 }
 
+/// Bit k set where a[k] > 0, for k < count <= 64.
+inline std::uint64_t positive(const double* a, std::size_t count) {
+    std::uint64_t mask = 0;
+    std::size_t k = 0;
+#if defined(PENDULAR_SIMD_ROWS)
+    for (; k + 4 <= count; k += 4) {
+        const __m256d gt = _mm256_cmp_pd(_mm256_loadu_pd(a + k), _mm256_setzero_pd(), _CMP_GT_OQ);
+        mask |= std::uint64_t(unsigned(_mm256_movemask_pd(gt))) << k;
+    }
+#endif
+    for (; k < count; ++k) mask |= std::uint64_t(a[k] > 0.0) << k;
+    return mask;
+}
+
 /// The lanes whose bits are set, ascending, into out[0..]; returns how many.
 inline std::size_t list(std::uint64_t mask, std::uint8_t* out) {
     std::size_t m = 0;

@@ -14,11 +14,14 @@ using namespace pendular::contact;
 
 void Simulation::refresh_neighbors() {
     double range = contact->range(particles), wall_range = 0.0;
+    double free_range = contact->free_range(particles);
     for (const auto& pass : extra_passes) {
         range = std::max(range, pass->range(particles));
+        free_range = std::max(free_range, pass->free_range(particles));
         wall_range = std::max(wall_range, pass->wall_range(particles));
     }
     neighbors.set_range(range);
+    neighbors.set_free_range(trim_free_pairs ? free_range : range);
     neighbors.set_wall_range(wall_range);
     neighbors.invalidate();
 }
@@ -26,7 +29,9 @@ void Simulation::refresh_neighbors() {
 void Simulation::compute_pair_forces() {
     neighbors.update(particles, walls, pairs, wall_contacts);
     if (sums_in_contact_pass()) {
-        contact->compute_summed(particles, pairs, dt);
+        SummedStepHooks hooks;
+        hooks.pair_forces = summed_pair_forces();
+        contact->compute_summed(particles, pairs, dt, hooks);
     } else {
         contact->compute(particles, pairs, dt);
         for (auto& pass : extra_passes) pass->compute(particles, pairs, dt);
@@ -42,7 +47,9 @@ void Simulation::compute_forces() {
 }
 
 void Simulation::refresh_loads() {
-    if (!pairs.loads_current) contact->refresh_loads(particles, pairs);
+    if (pairs.loads_current) return;
+    contact->refresh_loads(particles, pairs);
+    for (const auto& pass : extra_passes) pass->add_to_loads(pairs);
 }
 
 void Simulation::update_diagnostics() {
@@ -63,7 +70,7 @@ void Simulation::advance() {
         w_before_ = particles.w;
     }
     if (sums_in_contact_pass()) {
-        advance_dry(add_walls);
+        advance_summed(add_walls);
     } else {
         compute_pair_forces();
         wall_contacts.size_outputs();
@@ -80,7 +87,7 @@ void Simulation::advance() {
     ++step;
 }
 
-void Simulation::advance_dry(const std::function<void(std::size_t, std::size_t)>& add_walls) {
+void Simulation::advance_summed(const std::function<void(std::size_t, std::size_t)>& add_walls) {
     // One parallel region for the displacement check, the pairs with their sums and the
     // integration: on a 2-core VM each fork and join cost 5-8 us of a 0.35 ms step.
     int used = 1;
@@ -95,6 +102,18 @@ void Simulation::advance_dry(const std::function<void(std::size_t, std::size_t)>
         if (thread == 0) used = threads;
         leapfrog_team(particles, dt, damping, integrate_balance_, thread, threads, forces);
     };
+    hooks.pair_forces = summed_pair_forces();
+    integrate_balance_.prepare(omp_get_max_threads());
+    if (neighbors.wall_range() > 0.0) {
+        // Wall menisci: their forces (serial) come before the region, on the lists of the
+        // step, as in the step of separate passes.
+        neighbors.update(particles, walls, pairs, wall_contacts);
+        wall_contacts.size_outputs();
+        for (auto& pass : extra_passes) pass->compute_walls(particles, walls, wall_contacts);
+        contact->compute_summed(particles, pairs, dt, hooks);
+        integrate_balance_.update(used);
+        return;
+    }
     // The same decisions as neighbors.update(): a rebuild when must_rebuild() holds, else the
     // spheres' displacements counted in the region.
     if (neighbors.must_rebuild(particles, walls))
@@ -103,7 +122,6 @@ void Simulation::advance_dry(const std::function<void(std::size_t, std::size_t)>
         hooks.check = [&](std::size_t first, std::size_t last) {
             return neighbors.count_beyond(particles, first, last);
         };
-    integrate_balance_.prepare(omp_get_max_threads());
     wall_contacts.size_outputs();
     if (!contact->compute_summed(particles, pairs, dt, hooks)) {
         // A sphere moved beyond half the skin: rebuild, then the step without the check.

@@ -41,10 +41,14 @@ public:
     double dt = 0.0;                ///< time step (s)
     double time = 0.0;              ///< simulated time (s)
     long step = 0;                  ///< steps done
-    /// Dry steps (no extra pass) sum the sphere forces inside the contact pass and leave the
-    /// pairs' loads unstored until update_diagnostics(); false: always store and gather them
-    /// (the same bits, slower; for tests).
+    /// Steps sum the sphere forces inside the contact pass, the capillary forces included
+    /// (SummedPairForces), and leave the pairs' loads unstored until update_diagnostics();
+    /// false: the passes one after the other, storing the loads, and the gather (the same
+    /// bits, slower: the reference the tests hold the fast step against).
     bool sum_in_contact_pass = true;
+    /// false: pairs without a bridge are listed out to the bridges' rupture range like the
+    /// bridged ones (NeighborList::set_free_range), as the reference for the tests.
+    bool trim_free_pairs = true;
     /// Whether each step adds its work and dissipation to `energy` (the energy balance:
     /// a copy of the velocities and a pass over spheres and pairs per step).
     bool track_energy = false;
@@ -64,14 +68,19 @@ public:
     void refresh_loads();
 
 private:
-    /// Whether the contact pass sums the sphere forces itself (a dry step, see
-    /// sum_in_contact_pass).
-    bool sums_in_contact_pass() const { return extra_passes.empty() && sum_in_contact_pass; }
+    /// The extra pass's forces for the contact pass's sums (null: none, or it cannot).
+    SummedPairForces* summed_pair_forces() const {
+        return extra_passes.size() == 1 ? extra_passes.front()->summed_forces() : nullptr;
+    }
+    /// Whether the contact pass sums the sphere forces itself (see sum_in_contact_pass).
+    bool sums_in_contact_pass() const {
+        return sum_in_contact_pass && (extra_passes.empty() || summed_pair_forces() != nullptr);
+    }
     /// Neighbours and the sphere-sphere forces (the passes and their sums), without the walls.
     void compute_pair_forces();
-    /// advance()'s forces and integration for a dry step summed in the contact pass, in one
+    /// advance()'s forces and integration for a step summed in the contact pass, in one
     /// parallel region; `add_walls(first, last)` adds the wall forces of spheres [first, last).
-    void advance_dry(const std::function<void(std::size_t, std::size_t)>& add_walls);
+    void advance_summed(const std::function<void(std::size_t, std::size_t)>& add_walls);
     void move_walls();
     ThreadBalance gather_balance_, integrate_balance_; ///< threads' sphere ranges
     std::vector<Vec3> v_before_, w_before_; ///< velocities before the step (energy balance)

@@ -22,7 +22,7 @@ namespace pendular::io {
 /// overlap, one cache line per pair, and the bridges' force at contact; 4: the energy ledger;
 /// 5: the walls' material and the Poisson ratio in the contact parameters; 6: the loading
 /// stages' direction, cycles and mean stress, the recorder's downward strain mark and K0).
-inline constexpr std::uint32_t checkpoint_format_version = 9;
+inline constexpr std::uint32_t checkpoint_format_version = 10;
 
 /// Writes `payload` to `path` atomically. Throws OutputError naming the file on I/O failure
 /// (disk full, file size limit), after removing the incomplete temporary file: `path` and

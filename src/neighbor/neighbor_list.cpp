@@ -9,6 +9,8 @@ namespace pendular::neighbor {
 void NeighborList::save(ArchiveWriter& a) const {
     a.put(skin_);
     a.put(range_);
+    a.put(free_range_);
+    a.put(wall_range_);
     a.put<std::uint8_t>(valid_);
     a.put(rebuilds_);
     a.put_vector(x_build_);
@@ -19,6 +21,8 @@ void NeighborList::save(ArchiveWriter& a) const {
 void NeighborList::load(ArchiveReader& a) {
     a.get(skin_);
     a.get(range_);
+    a.get(free_range_);
+    a.get(wall_range_);
     valid_ = a.get<std::uint8_t>() != 0;
     a.get(rebuilds_);
     a.get_vector(x_build_);
@@ -72,6 +76,7 @@ void NeighborList::rebuild(const ParticleStore& p, const WallSet& walls, Contact
     const double extra = range_ + skin_;
     grid_.build(p.x, 2.0 * r_max + extra);
     grid_.pairs_within(p.x, p.radius, extra, scratch_i_, scratch_j_);
+    if (free_range() < range_) drop_free_pairs(p, table);
     table.merge_pairs(scratch_i_, scratch_j_, p.size());
 
     // Sphere-wall candidates: within the wall range (menisci) plus the skin of the wall plane.
@@ -117,6 +122,27 @@ void NeighborList::rebuild(const ParticleStore& p, const WallSet& walls, Contact
     wall_build_ = walls.position;
     valid_ = true;
     ++rebuilds_;
+}
+
+void NeighborList::drop_free_pairs(const ParticleStore& p, const ContactTable& table) {
+    // Both lists sorted by (i, j): a two-pointer walk finds each candidate's old bridge flag.
+    const double free_limit = free_range() + skin_;
+    const std::size_t n_old = table.size();
+    std::size_t kept = 0, o = 0;
+    for (std::size_t c = 0; c < scratch_i_.size(); ++c) {
+        const std::uint32_t i = scratch_i_[c], j = scratch_j_[c];
+        const std::uint64_t key = (std::uint64_t(i) << 32) | j;
+        while (o < n_old && ((std::uint64_t(table.i[o]) << 32) | table.j[o]) < key) ++o;
+        const bool bridged = o < n_old && table.i[o] == i && table.j[o] == j && table.bridge[o];
+        const double gap = (p.x[j] - p.x[i]).norm() - p.radius[i] - p.radius[j];
+        if (bridged || gap < free_limit) {
+            scratch_i_[kept] = i;
+            scratch_j_[kept] = j;
+            ++kept;
+        }
+    }
+    scratch_i_.resize(kept);
+    scratch_j_.resize(kept);
 }
 
 bool NeighborList::update(const ParticleStore& p, const WallSet& walls, ContactTable& table,

@@ -9,6 +9,9 @@
 #include "neighbor/contact_table.hpp"
 #include "neighbor/wall_contacts.hpp"
 
+#include <algorithm>
+#include <limits>
+
 namespace pendular::neighbor {
 using namespace pendular::core;
 
@@ -24,6 +27,13 @@ public:
     /// interacts (the capillary rupture gap; 0 for dry contacts).
     void set_range(double range) { range_ = range; }
     double range() const { return range_; }
+    /// Sets the range (m) for pairs without a bridge: the largest gap at which a pass acts on
+    /// a pair that no bridge joins (0 when bridges form only at contact; the creation gap while
+    /// wetting). Such pairs are listed within this range plus the skin, bridged ones within
+    /// range() plus the skin: a pair farther than the skin cannot touch before the next
+    /// rebuild, so the pairs left out carry no force. Default: range().
+    void set_free_range(double range) { free_range_ = range; }
+    double free_range() const { return std::min(free_range_, range_); }
     /// Largest sphere-wall gap (m) at which a force acts (sphere-wall menisci; 0 = contact):
     /// the wall candidates reach it plus the skin.
     void set_wall_range(double range) { wall_range_ = range; }
@@ -48,8 +58,8 @@ public:
     long rebuilds() const { return rebuilds_; }
     /// Forces the next update() to rebuild (after a change of range, radii or positions).
     void invalidate() { valid_ = false; }
-    /// Writes the build state (positions, radii and walls at the last build, validity, rebuild
-    /// counter) so that a restarted run rebuilds at the same steps.
+    /// Writes the build state (ranges, positions, radii and walls at the last build, validity,
+    /// rebuild counter) so that a restarted run rebuilds at the same steps with the same lists.
     void save(ArchiveWriter& a) const;
     /// Reads what save() wrote.
     void load(ArchiveReader& a);
@@ -57,6 +67,7 @@ public:
 private:
     double skin_ = 0.0;
     double range_ = 0.0;
+    double free_range_ = std::numeric_limits<double>::infinity();
     double wall_range_ = 0.0;
     bool valid_ = false;
     long rebuilds_ = 0;
@@ -65,6 +76,9 @@ private:
     std::array<double, 6> wall_build_{};
     CellGrid grid_;
     std::vector<std::uint32_t> scratch_i_, scratch_j_;
+    /// Drops from scratch_i_/j_ the pairs beyond free_range() + skin that no bridge joins in
+    /// `table` (the list before the rebuild).
+    void drop_free_pairs(const ParticleStore& p, const ContactTable& table);
     // The previous sphere-wall candidates, while the new list takes over their history.
     std::vector<std::uint32_t> old_sphere_;
     std::vector<std::uint8_t> old_wall_;

@@ -62,12 +62,16 @@ const capillary::BridgePass& bridges_of(const Simulation& sim) {
 struct WetRun {
     std::unique_ptr<DemRunner> runner;
     long created_at_wetting = 0; ///< bridges formed by the wetting stage's first step
+    long apart_at_wetting = 0;   ///< of them, across a gap (pairs that do not touch)
 };
 
 /// The run from the grown sample to its end on `threads` threads, in a folder of its own.
-WetRun run_on(int threads, const std::string& mode) {
-    const fs::path d = fs::temp_directory_path() /
-                       ("pendular-test-wet-threads-" + mode + "-" + std::to_string(threads));
+/// `reference`: the step of separate passes, stored loads and the gather, with every pair
+/// within the rupture range listed (Simulation::sum_in_contact_pass, trim_free_pairs).
+WetRun run_on(int threads, const std::string& mode, bool reference = false) {
+    const fs::path d =
+        fs::temp_directory_path() / ("pendular-test-wet-threads-" + mode + "-" +
+                                     std::to_string(threads) + (reference ? "-reference" : ""));
     fs::remove_all(d);
     DemRunnerOptions o;
     o.threads = threads;
@@ -75,9 +79,13 @@ WetRun run_on(int threads, const std::string& mode) {
     params.apply_set("sample.packing_file=\"" + grown_sample().string() + "\"");
     WetRun w{std::make_unique<DemRunner>(params, d, o)};
     DemRunner& run = *w.runner;
+    run.simulation().sum_in_contact_pass = !reference;
+    run.simulation().trim_free_pairs = !reference;
     while (run.stage_name() != "wetting") run.advance(run.cursor().stage + 1);
     run.advance(SIZE_MAX, 1);
     w.created_at_wetting = bridges_of(run.simulation()).created();
+    const auto& t = run.simulation().pairs;
+    for (std::size_t c = 0; c < t.size(); ++c) w.apart_at_wetting += t.bridge[c] && t.gap[c] > 0.0;
     EXPECT_EQ(run.advance(), RunEnd::Complete);
     EXPECT_EQ(run.threads(), threads);
     return w;
@@ -95,8 +103,8 @@ std::vector<char> saved_state(const capillary::BridgePass& pass) {
     return a.buffer();
 }
 
-void expect_same_wet_run(const std::string& mode) {
-    const WetRun one = run_on(1, mode);
+void expect_same_wet_run(const std::string& mode, bool reference_first = false) {
+    const WetRun one = run_on(1, mode, reference_first);
     const WetRun two = run_on(2, mode);
     const Simulation& a = one.runner->simulation();
     const Simulation& b = two.runner->simulation();
@@ -119,6 +127,28 @@ void expect_same_wet_run(const std::string& mode) {
     EXPECT_EQ(pass_a.ruptured(), pass_b.ruptured()) << mode;
     EXPECT_EQ(saved_state(pass_a), saved_state(pass_b)) << mode << ": law-state pool";
     EXPECT_EQ(a.neighbors.rebuilds(), b.neighbors.rebuilds()) << mode;
+    if (reference_first) {
+        // The pass over bridged pairs that do not touch must run (the wetting step's bridges
+        // across gaps), and the list must leave out the pairs that no bridge joins.
+        EXPECT_GT(one.apart_at_wetting, 20) << mode;
+        EXPECT_EQ(one.apart_at_wetting, two.apart_at_wetting) << mode;
+        EXPECT_GT(a.pairs.size(), b.pairs.size()) << mode << ": the lists must differ";
+        // Then the pair tables differ in length: the pairs common to both must agree.
+        long bridges_b = 0;
+        for (auto x : b.pairs.bridge) bridges_b += x;
+        EXPECT_EQ(bridges, bridges_b) << mode;
+        EXPECT_EQ(saved_state(pass_a), saved_state(pass_b)) << mode << ": law-state pool";
+        EXPECT_EQ(pass_a.created(), pass_b.created()) << mode;
+        EXPECT_EQ(pass_a.ruptured(), pass_b.ruptured()) << mode;
+        EXPECT_TRUE(same_bits(a.particles.x, b.particles.x)) << mode;
+        EXPECT_TRUE(same_bits(a.particles.v, b.particles.v)) << mode;
+        EXPECT_TRUE(same_bits(a.particles.w, b.particles.w)) << mode;
+        EXPECT_TRUE(same_bits(a.particles.f, b.particles.f)) << mode;
+        EXPECT_TRUE(same_bits(a.particles.torque, b.particles.torque)) << mode;
+        EXPECT_EQ(a.walls.force, b.walls.force) << mode;
+        EXPECT_EQ(io::state_hash(a), io::state_hash(b)) << mode;
+        return;
+    }
     EXPECT_TRUE(same_bits(a.particles.x, b.particles.x)) << mode;
     EXPECT_TRUE(same_bits(a.particles.v, b.particles.v)) << mode;
     EXPECT_TRUE(same_bits(a.particles.w, b.particles.w)) << mode;
@@ -145,4 +175,15 @@ TEST(WetThreads, SuctionModeOneAndTwoThreadsBitwiseIdentical) {
 
 TEST(WetThreads, VolumeModeOneAndTwoThreadsBitwiseIdentical) {
     expect_same_wet_run("volume");
+}
+
+// The fast wet step (the bridges' forces summed in the contact pass, the pairs that no bridge
+// joins listed only within the skin) on two threads against the reference step on one:
+// the same bits, through creations across gaps, ruptures and stretched bridges.
+TEST(WetThreads, SuctionModeSummedInTheContactPassEqualsSeparatePasses) {
+    expect_same_wet_run("suction", true);
+}
+
+TEST(WetThreads, VolumeModeSummedInTheContactPassEqualsSeparatePasses) {
+    expect_same_wet_run("volume", true);
 }

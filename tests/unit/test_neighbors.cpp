@@ -145,3 +145,37 @@ TEST(NeighborList, StepCatchesASphereMovedBetweenSteps) {
     EXPECT_LT(sim.particles.f[0].x(), 0.0);
     EXPECT_GT(sim.particles.v[1].x(), 0.0);
 }
+
+// With a free range below the range, a pair that no bridge joins is listed only within the
+// free range plus the skin; a bridged pair stays listed out to the range plus the skin (its
+// bridge may pull until it breaks there), and loses its place once the bridge is gone.
+TEST(NeighborList, PairsWithoutABridgeListedWithinTheFreeRange) {
+    auto sim = test::empty_simulation();
+    const double r = 1e-4, skin = 1e-6, range = 2e-5;
+    sim.particles.add(Vec3(0.0, 0.0, 0.0), r);
+    sim.particles.add(Vec3(2.0 * r + 1e-5, 0.0, 0.0), r); // gap 10 um: within the range only
+    sim.particles.add(Vec3(0.0, 2.0 * r + 5e-7, 0.0), r); // gap 0.5 um: within the skin
+    sim.neighbors.set_skin(skin);
+    sim.neighbors.set_range(range);
+    sim.neighbors.rebuild(sim.particles, sim.walls, sim.pairs, sim.wall_contacts);
+    ASSERT_EQ(sim.pairs.size(), 2u) << "without a free range every pair within the range";
+
+    sim.neighbors.set_free_range(0.0);
+    EXPECT_EQ(sim.neighbors.free_range(), 0.0);
+    for (std::size_t c = 0; c < sim.pairs.size(); ++c)
+        sim.pairs.bridge[c] = sim.pairs.i[c] == 0 && sim.pairs.j[c] == 1;
+    sim.neighbors.rebuild(sim.particles, sim.walls, sim.pairs, sim.wall_contacts);
+    ASSERT_EQ(sim.pairs.size(), 2u) << "the bridged pair and the near one stay";
+    EXPECT_EQ(sim.pairs.j[0], 1u);
+    EXPECT_EQ(sim.pairs.bridge[0], 1) << "the bridge survives the rebuild";
+    EXPECT_EQ(sim.pairs.j[1], 2u);
+
+    sim.pairs.bridge[0] = 0; // broken
+    sim.neighbors.rebuild(sim.particles, sim.walls, sim.pairs, sim.wall_contacts);
+    ASSERT_EQ(sim.pairs.size(), 1u);
+    EXPECT_EQ(sim.pairs.j[0], 2u);
+
+    sim.neighbors.set_free_range(1.2e-5); // e.g. a creation gap while wetting
+    sim.neighbors.rebuild(sim.particles, sim.walls, sim.pairs, sim.wall_contacts);
+    EXPECT_EQ(sim.pairs.size(), 2u);
+}

@@ -288,6 +288,7 @@ TEST(CapillaryDem, ClusterForcesAreEqualAndOpposite) {
     for (const Vec3& x : sim.particles.x) centre += x / double(sim.particles.size());
 
     const auto check = [&](const char* state) {
+        sim.update_diagnostics(); // the step summed its forces in the pass: store the loads
         const auto& p = sim.particles;
         const auto& t = sim.pairs;
         long bridges = 0;
