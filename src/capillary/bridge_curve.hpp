@@ -8,6 +8,7 @@
 /// series of modest degree is therefore uniformly accurate up to the rupture point itself.
 #include <array>
 #include <cmath>
+#include <cstddef>
 
 namespace pendular::capillary {
 
@@ -87,6 +88,37 @@ inline double eval_curve_force(const BridgeCurve& c, double gap) {
         b1 = b;
     }
     return c.force[0] + t * b1 - b2;
+}
+
+/// eval_curve_force on n curves, curves[q] at gaps[q], into out[q]: the same operations on
+/// each (the same bits), four recurrences interleaved. One Clenshaw recurrence is a chain of
+/// 15 dependent multiply-adds, bound by their latency; four independent ones fill the
+/// pipeline (the stretched bridges of a sheared sample cost a fifth of a wet step when
+/// evaluated one after another).
+inline void eval_curve_forces(const BridgeCurve* const* curves, const double* gaps, double* out,
+                              std::size_t n) {
+    constexpr int w = 4;
+    std::size_t q = 0;
+    for (; q + w <= n; q += w) {
+        const BridgeCurve* c[w];
+        double t[w], t2[w], b1[w], b2[w];
+        for (int u = 0; u < w; ++u) {
+            c[u] = curves[q + u];
+            double x = gaps[q + u] * c[u]->inv_rupture_gap;
+            x = x < 0.0 ? 0.0 : (x > 1.0 ? 1.0 : x);
+            t[u] = 2.0 * std::sqrt(1.0 - x) - 1.0;
+            t2[u] = 2.0 * t[u];
+            b1[u] = b2[u] = 0.0;
+        }
+        for (int k = curve_order - 1; k >= 1; --k)
+            for (int u = 0; u < w; ++u) {
+                const double b = c[u]->force[k] + t2[u] * b1[u] - b2[u];
+                b2[u] = b1[u];
+                b1[u] = b;
+            }
+        for (int u = 0; u < w; ++u) out[q + u] = c[u]->force[0] + t[u] * b1[u] - b2[u];
+    }
+    for (; q < n; ++q) out[q] = eval_curve_force(*curves[q], gaps[q]);
 }
 
 } // namespace pendular::capillary

@@ -19,10 +19,12 @@
 #include "capillary/wall_bridge_law.hpp"
 #include "contact/contact_force_pass.hpp"
 #include "core/error.hpp"
+#include "core/lane_mask.hpp"
 #include "core/thread_balance.hpp"
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cstdint>
 #include <fmt/format.h>
 #include <functional>
@@ -46,6 +48,7 @@ struct SuctionMode {
     static double eval_force(const Pair& p, double gap) {
         return SuctionBridgeLaw::eval_force(p, gap);
     }
+    static const BridgeCurve& curve(const Pair& p) { return p; }
 };
 
 /// Volume control: a bridge keeps the volume it had when it formed (the suction law's volume
@@ -69,6 +72,7 @@ struct VolumeMode {
     static double eval_force(const Pair& p, double gap) {
         return VolumeBridgeLaw::eval_force(p, gap);
     }
+    static const BridgeCurve& curve(const Pair& p) { return p.curve; }
 };
 
 /// The sphere-wall menisci of a sample (capillary.wall_bridges).
@@ -327,40 +331,53 @@ public:
         const double creation = creation_gap_;
         std::vector<Deferred>& deferred = deferred_[std::size_t(thread)];
         for (std::size_t k0 = 0; k0 < count; k0 += sweep) {
-            const std::size_t k1 = std::min(count, k0 + sweep);
+            const std::size_t n = std::min(count - k0, sweep), c0 = begin + k0;
+            const double* g = gap + k0;
+            // compute()'s per-pair rules, as masks (bridged, touching and stretched pairs
+            // interleave at random: no branch per pair): a bridge breaks past its rupture gap,
+            // holds its force at contact for gap <= 0, and is evaluated on its curve between.
+            const std::uint64_t bridged = lanes::nonzero(t.bridge.data() + c0, n);
+            const std::uint64_t beyond = lanes::less(t.rupture_gap.data() + c0, g, n);
+            const std::uint64_t closed = lanes::at_most(g, 0.0, n);
+            const std::uint64_t holds = bridged & ~beyond;
+            lanes::select(holds & closed, t.f_cap_contact.data() + c0, f + k0, n);
             std::array<std::uint8_t, sweep> stretched;
-            std::size_t n_stretched = 0;
-            int events = 0;
-            for (std::size_t k = k0; k < k1; ++k) {
-                const std::size_t c = begin + k;
-                const bool bridged = t.bridge[c] != 0;
-                const bool broken = bridged & (gap[k] > t.rupture_gap[c]);
-                const bool holds = bridged & !broken;
-                stretched[n_stretched] = static_cast<std::uint8_t>(k - k0);
-                n_stretched += holds & (gap[k] > 0.0);
-                f[k] = (holds & (gap[k] <= 0.0)) ? t.f_cap_contact[c] : 0.0;
-                events |= int(broken) | int(!bridged & (gap[k] <= creation));
+            const std::size_t n_stretched =
+                lanes::list(holds & lanes::positive(g, n), stretched.data());
+            // Their curves, four at a time (eval_force's operations); the list padded with a
+            // curve at rest whose values are dropped.
+            std::array<const BridgeCurve*, sweep + 3> curves;
+            std::array<double, sweep + 3> at, force;
+            std::size_t q = 0;
+            for (; q < n_stretched; ++q) {
+                curves[q] = &Mode::curve(states_[t.bridge_slot[c0 + stretched[q]]]);
+                at[q] = g[stretched[q]];
             }
-            for (std::size_t q = 0; q < n_stretched; ++q) {
-                const std::size_t k = k0 + stretched[q];
-                f[k] = Mode::eval_force(states_[t.bridge_slot[begin + k]], gap[k]);
+            for (; q % 4 != 0; ++q) {
+                curves[q] = &padding_curve_;
+                at[q] = 0.0;
             }
-            if (events)
-                for (std::size_t k = k0; k < k1; ++k) {
-                    const std::size_t c = begin + k;
-                    if (t.bridge[c]) {
-                        if (gap[k] > t.rupture_gap[c]) deferred.push_back({c, false, {}, 0.0});
-                    } else if (gap[k] <= creation) {
-                        Deferred d{c, true, mode_.create(p.radius[t.i[c]], p.radius[t.j[c]]), 0.0};
-                        if (gap[k] > Mode::rupture_gap(d.state)) continue; // beyond its reach
-                        const BridgeSample s = Mode::eval(d.state, gap[k]);
-                        f[k] = s.force;
-                        d.volume = s.volume;
-                        deferred.push_back(d);
-                    }
+            eval_curve_forces(curves.data(), at.data(), force.data(), q);
+            for (q = 0; q < n_stretched; ++q) f[k0 + stretched[q]] = force[q];
+            // Ruptures and creations (a bridge forms at gap <= the creation gap).
+            const std::uint64_t breaks = bridged & beyond;
+            const std::uint64_t forms = ~bridged & lanes::at_most(g, creation, n);
+            for (std::uint64_t m = breaks | forms; m != 0; m &= m - 1) {
+                const std::size_t k = std::size_t(std::countr_zero(m)), c = c0 + k;
+                if ((breaks >> k) & 1u) {
+                    deferred.push_back({c, false, {}, 0.0});
+                    continue;
                 }
-            std::copy(f + k0, f + k1, t.f_cap.data() + begin + k0);
+                Deferred d{c, true, mode_.create(p.radius[t.i[c]], p.radius[t.j[c]]), 0.0};
+                if (g[k] > Mode::rupture_gap(d.state)) continue; // beyond its reach
+                const BridgeSample s = Mode::eval(d.state, g[k]);
+                f[k0 + k] = s.force;
+                d.volume = s.volume;
+                deferred.push_back(d);
+            }
+            std::copy(f + k0, f + k0 + n, t.f_cap.data() + c0);
         }
+        prefetch_stretched(t, begin + count, std::min(t.size(), begin + 2 * count));
     }
 
     /// The creations and ruptures of the pass, in pair order (apply_event's bookkeeping).
@@ -534,6 +551,25 @@ private:
         }
     }
 
+    /// Starts loading the law states of the bridges of pairs [first, last) that were stretched
+    /// at the last step (the next block's likely curve evaluations): the states of a sparse
+    /// subset of the bridges, mostly out of the caches, whose loads otherwise stall the sweep.
+    /// Changes no result.
+    void prefetch_stretched(const ContactTable& t, std::size_t first, std::size_t last) const {
+        if (last <= first) return;
+        const std::size_t n = std::min<std::size_t>(last - first, 64);
+        const std::uint8_t* __restrict bridge = t.bridge.data() + first;
+        const double* __restrict gap = t.gap.data() + first;
+        std::uint64_t mask = 0;
+        for (std::size_t k = 0; k < n; ++k) mask |= std::uint64_t(bridge[k] & (gap[k] > 0.0)) << k;
+        for (; mask != 0; mask &= mask - 1) {
+            const std::size_t c = first + std::size_t(std::countr_zero(mask));
+            const char* state = reinterpret_cast<const char*>(&states_[t.bridge_slot[c]]);
+            for (std::size_t line = 0; line < sizeof(BridgeCurve) / 2 + 64; line += 64)
+                __builtin_prefetch(state + line);
+        }
+    }
+
     /// A free law-state slot (the last one freed, or a new one).
     std::uint32_t take_slot() {
         if (free_.empty()) {
@@ -592,7 +628,8 @@ private:
     mutable std::unordered_map<std::uint32_t, std::pair<double, BridgeCurve>> wall_curves_;
     long wall_created_ = 0, wall_ruptured_ = 0;
     ThreadBalance balance_; ///< per-thread ranges of blocks (results do not depend on them)
-    std::vector<std::vector<Deferred>> deferred_; ///< per thread: block_forces()'s events
+    std::vector<std::vector<Deferred>> deferred_;     ///< per thread: block_forces()'s events
+    static inline const BridgeCurve padding_curve_{}; ///< pads eval_curve_forces' groups
 };
 
 /// What a run's capillary pass is built from (SI, theta in degrees).

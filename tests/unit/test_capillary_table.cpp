@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <gtest/gtest.h>
@@ -272,4 +273,30 @@ TEST(ClosedForms, LimitsAndConsistency) {
     // stable branch: larger filling angle than the fold
     const ToroidalBridge r = toroidal_rupture(3.0, th);
     EXPECT_GT(toroidal_at_suction(0.5 * r.gap, 3.0, th).fill, r.fill);
+}
+
+// The wet step evaluates its stretched bridges four at a time (eval_curve_forces): the same
+// operations as eval_curve_force one by one, so the same bits, at every list length, for
+// gaps at contact, within the curve and past rupture.
+TEST(BridgeCurve, InterleavedEvaluationEqualsOneByOne) {
+    Rng rng(3);
+    std::vector<BridgeCurve> curves(13);
+    for (BridgeCurve& c : curves) {
+        c.rupture_gap = rng.uniform(1e-7, 1e-5);
+        c.inv_rupture_gap = 1.0 / c.rupture_gap;
+        for (double& a : c.force) a = rng.uniform(-1e-4, 1e-4);
+    }
+    for (std::size_t n = 0; n <= curves.size(); ++n) {
+        std::vector<const BridgeCurve*> list;
+        std::vector<double> gaps, out(n, -1.0);
+        for (std::size_t q = 0; q < n; ++q) {
+            list.push_back(&curves[q]);
+            gaps.push_back(curves[q].rupture_gap * rng.uniform(-0.2, 1.2));
+        }
+        eval_curve_forces(list.data(), gaps.data(), out.data(), n);
+        for (std::size_t q = 0; q < n; ++q) {
+            const double one = eval_curve_force(curves[q], gaps[q]);
+            EXPECT_EQ(std::memcmp(&out[q], &one, sizeof(double)), 0) << n << " " << q;
+        }
+    }
 }

@@ -4,6 +4,7 @@
 #include "core/math.hpp"
 #include "core/simd_rows.hpp"
 
+#include <cstring>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -113,6 +114,35 @@ TEST(LaneMask, MasksAndListsEqualTheScalarTests) {
             }
         }
         EXPECT_EQ(n, expected);
+    }
+}
+
+// The wet sweep's masks (capillary pass): positive, at_most, nonzero bytes, and the select
+// that keeps a lane's value or gives +0.
+TEST(LaneMask, WetSweepMasksAndSelectEqualTheScalarTests) {
+    std::mt19937 rng(9);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    for (std::size_t count : {0u, 1u, 3u, 4u, 5u, 31u, 32u, 33u, 63u, 64u}) {
+        double a[64], kept[64];
+        std::uint8_t bytes[64];
+        for (std::size_t k = 0; k < 64; ++k) {
+            a[k] = k % 11 == 5 ? nan : (k % 7 == 3 ? 0.25 : u(rng));
+            bytes[k] = k % 3 == 0 ? 0 : std::uint8_t(rng() % 255 + 1);
+            kept[k] = 7.0;
+        }
+        a[1] = -0.0;
+        const std::uint64_t pos = lanes::positive(a, count), le = lanes::at_most(a, 0.25, count);
+        const std::uint64_t nz = lanes::nonzero(bytes, count);
+        lanes::select(nz, a, kept, count);
+        for (std::size_t k = 0; k < 64; ++k) {
+            const bool in = k < count;
+            EXPECT_EQ(bool((pos >> k) & 1u), in && a[k] > 0.0) << count << " " << k;
+            EXPECT_EQ(bool((le >> k) & 1u), in && a[k] <= 0.25) << count << " " << k;
+            EXPECT_EQ(bool((nz >> k) & 1u), in && bytes[k] != 0) << count << " " << k;
+            const double want = !in ? 7.0 : (bytes[k] != 0 ? a[k] : 0.0);
+            EXPECT_EQ(std::memcmp(&kept[k], &want, sizeof(double)), 0) << count << " " << k;
+        }
     }
 }
 
