@@ -69,6 +69,17 @@ def dem_rows(res):
     return rows
 
 
+def wet_dry_run_rows(res):
+    path = os.path.join(res, "wet_dry_run.json")
+    if not os.path.exists(path):
+        return []
+    d = load(path)
+    return [("wet / dry cost of whole runs to 1 % axial strain, 10 000 spheres", str(d["threads"]),
+             f"{d['ratio']:.2f} (median {d['wet_particle_steps_per_second'] / 1e6:.1f} / "
+             f"{d['dry_particle_steps_per_second'] / 1e6:.1f} M particle-steps/s, "
+             f"{d['rounds']} rounds)", f"`bash bench/wet_dry_run.sh {d['threads']}`")]
+
+
 def contact_law_rows(res):
     path = os.path.join(res, "contact_law_cost.json")
     if not os.path.exists(path):
@@ -186,7 +197,8 @@ def main():
             if len(cells) == len(HEADER):
                 old[(cells[0], cells[2])] = cells
     new = {}
-    for what, threads, value, cmd in (dem_rows(res) + contact_law_rows(res) + yade_rows(res) +
+    for what, threads, value, cmd in (dem_rows(res) + wet_dry_run_rows(res) +
+                                      contact_law_rows(res) + yade_rows(res) +
                                       capillary_rows(res) + model_rows(res)):
         new[(what, threads)] = [what, value, threads, cmd, f"`{meta['commit']}`", meta["date"],
                                 meta["cpu"]]

@@ -41,6 +41,9 @@ PY
 echo "== DEM step (bench/run_dem_bench.sh)"
 QUICK=$quick bash bench/run_dem_bench.sh
 
+echo "== wet / dry cost of whole runs (bench/wet_dry_run.sh)"
+ROUNDS=${ROUNDS:-3} bash bench/wet_dry_run.sh 2
+
 echo "== contact laws (bench/contact_law_cost.sh)"
 ROUNDS=${ROUNDS:-3} bash bench/contact_law_cost.sh 2
 

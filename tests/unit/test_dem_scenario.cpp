@@ -2,9 +2,11 @@
 // CLI exits non-zero with a one-line message.
 #include "core/error.hpp"
 #include "io/dem_scenario.hpp"
+#include "io/model_scenario.hpp"
 #include "support/cli.hpp"
 
 #include <algorithm>
+#include <filesystem>
 #include <gtest/gtest.h>
 
 using namespace pendular;
@@ -162,4 +164,30 @@ TEST(DemScenario, BadStageListsNameTheEntryAndKey) {
     EXPECT_EQ(stage_error(dry + "[[stage]]\nkind = \"isotropic\"\n", {"stage[1].stress=-5"}),
               "stage[1].stress");
     EXPECT_EQ(stage_error(dry + "[[stage]]\nkind = \"isotropic\"\n"), "");
+}
+
+// Every scenario shipped in examples/ reads without error (syntax, keys, values): a broken
+// comment line in one of them once stopped the paper's programme at its first command.
+TEST(DemScenario, EveryExampleScenarioReads) {
+    namespace fs = std::filesystem;
+    int read = 0;
+    for (const auto& entry :
+         fs::recursive_directory_iterator(fs::path(PENDULAR_SOURCE_DIR) / "examples")) {
+        if (entry.path().extension() != ".toml") continue;
+        const bool model = entry.path().parent_path().filename() == "model";
+        Parameters p(model ? model_fields() : dem_fields());
+        if (entry.path().filename() == "paper_printed_literal.toml") { // refused, on purpose
+            EXPECT_THROW(p.load_file(entry.path()), InputError);
+            continue;
+        }
+        EXPECT_NO_THROW({
+            p.load_file(entry.path());
+            if (!model) {
+                (void)to_dem_config(p);
+                (void)to_output_config(p);
+            }
+        }) << entry.path();
+        ++read;
+    }
+    EXPECT_GT(read, 20);
 }
