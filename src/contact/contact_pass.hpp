@@ -382,7 +382,12 @@ private:
         gather_positions(p, t, begin, count, g);
         geometry_kernel(count, g);
         double attraction[block];
+        // The callee reads the first `count` gaps only, which geometry_kernel wrote (GCC's
+        // portable build cannot see that through the virtual call).
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
         if (pair_forces) pair_forces->block_forces(p, t, begin, count, g.gap, attraction, thread);
+#pragma GCC diagnostic pop
         const std::size_t touching =
             gather_touching(p, t, begin, count, g, l, pair_forces ? attraction : nullptr);
         double* slip = track_slip_ ? &block_slip_[b] : nullptr;
