@@ -377,7 +377,6 @@ public:
             }
             std::copy(f + k0, f + k0 + n, t.f_cap.data() + c0);
         }
-        prefetch_stretched(t, begin + count, std::min(t.size(), begin + 2 * count));
     }
 
     /// The creations and ruptures of the pass, in pair order (apply_event's bookkeeping).
@@ -548,25 +547,6 @@ private:
                 t.load[c].force -= s.force * t.normal[c];
                 ++created_;
             }
-        }
-    }
-
-    /// Starts loading the law states of the bridges of pairs [first, last) that were stretched
-    /// at the last step (the next block's likely curve evaluations): the states of a sparse
-    /// subset of the bridges, mostly out of the caches, whose loads otherwise stall the sweep.
-    /// Changes no result.
-    void prefetch_stretched(const ContactTable& t, std::size_t first, std::size_t last) const {
-        if (last <= first) return;
-        const std::size_t n = std::min<std::size_t>(last - first, 64);
-        const std::uint8_t* __restrict bridge = t.bridge.data() + first;
-        const double* __restrict gap = t.gap.data() + first;
-        std::uint64_t mask = 0;
-        for (std::size_t k = 0; k < n; ++k) mask |= std::uint64_t(bridge[k] & (gap[k] > 0.0)) << k;
-        for (; mask != 0; mask &= mask - 1) {
-            const std::size_t c = first + std::size_t(std::countr_zero(mask));
-            const char* state = reinterpret_cast<const char*>(&states_[t.bridge_slot[c]]);
-            for (std::size_t line = 0; line < sizeof(BridgeCurve) / 2 + 64; line += 64)
-                __builtin_prefetch(state + line);
         }
     }
 
