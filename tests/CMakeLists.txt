@@ -50,6 +50,8 @@ pendular_test(test_reference_contact_pass consistency PROCESSORS 2 LIBS pendular
               SOURCES consistency/test_reference_contact_pass.cpp)
 pendular_test(test_wet_threads consistency PROCESSORS 2 LIBS pendular_run
               SOURCES consistency/test_wet_threads.cpp)
+pendular_test(test_periodic_cell consistency PROCESSORS 2 LIBS pendular_run
+              SOURCES consistency/test_periodic_cell.cpp)
 pendular_test(test_dem_collision validation LIBS pendular_io
               SOURCES validation/test_dem_collision.cpp)
 pendular_test(test_impact_benchmarks validation LIBS pendular_io

@@ -70,6 +70,8 @@ public:
     /// The law against a wall (a sphere of infinite radius, of the walls' material): the
     /// normal force (N) of a sphere of radius r at overlap > 0, and its stiffness (N/m).
     virtual double wall_normal(double r, double overlap, double& stiffness) const = 0;
+    /// The law's normal stiffness dFn/d(overlap) of a pair (N/m) at an overlap (m).
+    virtual double normal_stiffness(double r1, double r2, double overlap) const = 0;
     /// Energy stored by that contact (J).
     virtual double wall_energy(double r, double overlap) const = 0;
     /// The law's critical time step for these spheres (s): the smallest over the spheres of

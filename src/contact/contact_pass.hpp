@@ -209,6 +209,9 @@ public:
     double wall_normal(double r, double overlap, double& stiffness) const override {
         return law_.wall_normal(r, overlap, stiffness);
     }
+    double normal_stiffness(double r1, double r2, double overlap) const override {
+        return law_.normal_stiffness(r1, r2, overlap);
+    }
     double wall_energy(double r, double overlap) const override {
         return law_.wall_energy(r, overlap);
     }
@@ -380,6 +383,8 @@ private:
         Geometry g;
         Lanes l;
         gather_positions(p, t, begin, count, g);
+        const std::size_t cross = t.cross_pair.empty() ? 0 : t.first_crossing(begin);
+        if (cross < t.cross_pair.size()) add_image_shifts(t, begin, count, cross, g);
         geometry_kernel(count, g);
         double attraction[block];
         // The callee reads the first `count` gaps only, which geometry_kernel wrote (GCC's
@@ -390,6 +395,7 @@ private:
 #pragma GCC diagnostic pop
         const std::size_t touching =
             gather_touching(p, t, begin, count, g, l, pair_forces ? attraction : nullptr);
+        if (cross < t.cross_pair.size()) add_image_velocities(t, begin, count, cross, g, l);
         double* slip = track_slip_ ? &block_slip_[b] : nullptr;
         double* dashpot = track_slip_ && dashpots ? &block_dashpot_[b] : nullptr;
         const Extras extras{gamma_, roll_};
@@ -548,6 +554,26 @@ private:
         for (k = 0; k < count; ++k) {
             g.ri[k] = p.radius[t.i[begin + k]];
             g.rj[k] = p.radius[t.j[begin + k]];
+        }
+    }
+
+    /// Periodic cell: the block's pairs that reach across the boundary (from the table's
+    /// crossing pair `cross` on) get their image's shift H n in the branch vector...
+    static void add_image_shifts(const ContactTable& t, std::size_t begin, std::size_t count,
+                                 std::size_t cross, Geometry& g) {
+        for (std::size_t k = cross; k < t.cross_pair.size() && t.cross_pair[k] < begin + count; ++k)
+            for (int a = 0; a < 3; ++a) g.d[a][t.cross_pair[k] - begin] += t.cross_shift[k][a];
+    }
+
+    /// ... and, for those that are lanes, the image's velocity dH/dt n in the relative velocity.
+    static void add_image_velocities(const ContactTable& t, std::size_t begin, std::size_t count,
+                                     std::size_t cross, const Geometry& g, Lanes& l) {
+        for (std::size_t k = cross; k < t.cross_pair.size() && t.cross_pair[k] < begin + count;
+             ++k) {
+            const std::size_t at = t.cross_pair[k] - begin;
+            if (!((g.touching >> at) & 1u)) continue;
+            const std::size_t q = std::size_t(std::popcount(g.touching & ((1ull << at) - 1)));
+            for (int a = 0; a < 3; ++a) l.v_rel[a][q] += t.cross_shift_rate[k][a];
         }
     }
 

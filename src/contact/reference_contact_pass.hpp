@@ -67,7 +67,13 @@ void reference_contact_forces(const Law& law, const ParticleStore& p, ContactTab
     for (std::size_t c = 0; c < t.size(); ++c) {
         const std::size_t i = t.i[c], j = t.j[c];
         const double ri = p.radius[i], rj = p.radius[j];
-        const Vec3 d = p.x[j] - p.x[i];
+        Vec3 d = p.x[j] - p.x[i];
+        Vec3 image_velocity = Vec3::Zero(); // a periodic image's: dH/dt n
+        if (const std::size_t k = t.first_crossing(c);
+            k < t.cross_pair.size() && t.cross_pair[k] == c) {
+            d += t.cross_shift[k];
+            image_velocity = t.cross_shift_rate[k];
+        }
         const double distance = d.norm();
         const Vec3 n = d / distance;
         const Vec3 n_old = t.normal[c];
@@ -93,7 +99,8 @@ void reference_contact_forces(const Law& law, const ParticleStore& p, ContactTab
         Vec3 s = turned(t.shear[c]);
         // Contact point velocities: x_i + a_i n on i, x_j - a_j n on j.
         const double ai = ri - 0.5 * overlap, aj = rj - 0.5 * overlap;
-        const Vec3 v_rel = (p.v[j] - aj * p.w[j].cross(n)) - (p.v[i] + ai * p.w[i].cross(n));
+        const Vec3 v_rel =
+            (p.v[j] + image_velocity - aj * p.w[j].cross(n)) - (p.v[i] + ai * p.w[i].cross(n));
         const Vec3 du = dt * (v_rel - v_rel.dot(n) * n);
         const double m_star = 1.0 / (p.inv_mass[i] + p.inv_mass[j]);
         double fn = 0.0;

@@ -2,6 +2,7 @@
 /// Leapfrog (velocity Verlet in kick-drift form) integration of sphere translations and
 /// rotations with Cundall's local non-viscous damping (spec section 2).
 #include "core/particle_store.hpp"
+#include "core/periodic_cell.hpp"
 #include "core/thread_balance.hpp"
 
 #include <functional>
@@ -24,6 +25,11 @@ inline double cundall_damped(double force, double v_mid, double damping) {
 /// `balance` sizes the threads' ranges of spheres (it does not change the result).
 void leapfrog_step(ParticleStore& p, double dt, double damping, ThreadBalance& balance);
 
+/// The same in a periodic cell: Cundall damping acts on the velocities less the cell's mean
+/// flow (the fluctuations), as YADE's NewtonIntegrator does in a periodic cell.
+void leapfrog_step(ParticleStore& p, double dt, double damping, ThreadBalance& balance,
+                   const MeanFlow& flow);
+
 /// The same, each thread first calling `before(first, last)` on the spheres [first, last) it
 /// is about to update, in the same parallel region (the step adds the sphere-wall forces so,
 /// without a serial pass or a region of their own). The ranges are disjoint.
@@ -33,6 +39,7 @@ void leapfrog_step(ParticleStore& p, double dt, double damping, ThreadBalance& b
 /// leapfrog_step's part for thread `thread` of `threads`, for a caller that runs the parallel
 /// region itself (balance.prepare() before it, balance.update(threads) after).
 void leapfrog_team(ParticleStore& p, double dt, double damping, ThreadBalance& balance, int thread,
-                   int threads, const std::function<void(std::size_t, std::size_t)>& before);
+                   int threads, const std::function<void(std::size_t, std::size_t)>& before,
+                   const MeanFlow* flow = nullptr);
 
 } // namespace pendular::core

@@ -1,8 +1,11 @@
 #pragma once
 /// WallSet: the six planar rigid walls of a box sample, each position/velocity- or
 /// stress-controlled (servo). Wall k = 2*axis + side (side 0: the wall at the low coordinate,
-/// normal +e_axis into the sample; side 1: the high wall, normal -e_axis).
+/// normal +e_axis into the sample; side 1: the high wall, normal -e_axis). With a periodic
+/// cell (`cell.on`) the walls are the cell's faces: no sphere touches them, their force is the
+/// sample's stress times their face, and their motion deforms the cell (core/periodic_cell.hpp).
 #include "core/math.hpp"
+#include "core/periodic_cell.hpp"
 
 #include <array>
 
@@ -23,6 +26,7 @@ struct WallSet {
     std::array<double, 6> target_stress{}; ///< servo target (Pa), compression positive
     std::array<double, 6> force{};         ///< normal force the spheres push on the wall (N, >= 0)
     std::array<double, 6> stiffness{};     ///< sum of the normal stiffnesses of its contacts (N/m)
+    PeriodicCell cell;                     ///< the periodic cell (cell.on), else unused
 
     static constexpr int axis_of(int k) { return k / 2; }
     static constexpr int side_of(int k) { return k % 2; }
@@ -48,6 +52,18 @@ struct WallSet {
         for (int k = 0; k < count; ++k) s += stress(k);
         return s / count;
     }
+    /// Whether the box is a periodic cell.
+    bool periodic() const { return cell.on; }
+    /// The periodic cell's matrix H (columns: its edges), the walls' lengths on the diagonal.
+    Mat3 cell_matrix() const;
+    /// dH/dt (m/s) under the walls' velocities and the prescribed shear rates: the diagonal
+    /// from the walls, the tilts from (L H)_ab with L's diagonal (v_high - v_low) / H_aa.
+    Mat3 cell_rate() const;
+    /// The mean flow of the cell's deformation (core/periodic_cell.hpp).
+    MeanFlow mean_flow() const;
+    /// Perpendicular width of the cell across each axis (m): the distance between the two
+    /// faces spanned by the other edges.
+    Vec3 cell_widths() const;
     /// Puts every wall under velocity control at rest.
     void fix_all();
     /// Puts every wall under stress control at `stress` (Pa).

@@ -1,5 +1,6 @@
 add_library(pendular_drivers STATIC
   simulation.cpp
+  periodic_step.cpp
   energy_ledger.cpp
   equilibrium.cpp
   sample_generator.cpp

@@ -6,6 +6,7 @@
 #include "drivers/sample_generator.hpp"
 #include "drivers/stage_kind.hpp"
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -37,8 +38,10 @@ struct StageConfig {
 /// io/dem_fields.cpp: start from io::default_dem_config() (the members are zero-initialised
 /// only so that none is indeterminate; they are not defaults).
 struct DemConfig {
-    CloudParams cloud;        ///< random sample (ignored when packing_file is set)
-    std::string packing_file; ///< load spheres "x y z r" instead of generating
+    CloudParams cloud;                  ///< random sample (ignored when packing_file is set)
+    std::string packing_file;           ///< load spheres "x y z r" instead of generating
+    bool periodic{};                    ///< boundary.kind = "periodic"
+    std::array<double, 3> shear_rate{}; ///< periodic cell: du_x/dy, du_x/dz, du_y/dz (1/s)
     std::string contact_law;
     ContactParams contact;        ///< friction_angle = the shearing friction
     double compaction_friction{}; ///< friction during radius growth (deg)

@@ -40,6 +40,12 @@ void Simulation::compute_pair_forces() {
 }
 
 void Simulation::compute_forces() {
+    if (walls.periodic()) {
+        pairs.update_shifts(walls.cell_matrix(), walls.cell.flow_rate);
+        compute_pair_forces();
+        periodic_loads();
+        return;
+    }
     compute_pair_forces();
     wall_contacts.size_outputs();
     for (auto& pass : extra_passes) pass->compute_walls(particles, walls, wall_contacts);
@@ -68,6 +74,12 @@ void Simulation::advance() {
     if (track_energy) {
         v_before_ = particles.v;
         w_before_ = particles.w;
+    }
+    if (walls.periodic()) {
+        advance_periodic();
+        time += dt;
+        ++step;
+        return;
     }
     if (sums_in_contact_pass()) {
         advance_summed(add_walls);
@@ -134,20 +146,28 @@ void Simulation::advance_summed(const std::function<void(std::size_t, std::size_
 }
 
 void Simulation::move_walls() {
+    // Each wall moves before the next one's servo reads its face (the area).
     for (int k = 0; k < WallSet::count; ++k) {
-        if (walls.control[k] == WallControl::Stress) {
-            // Move by the displacement that would cancel the force error if the packing
-            // responded with its current contact stiffness (YADE's TriaxialStressController
-            // servo), damped by `gain` and capped per step.
-            const double target = walls.target_stress[k] * walls.area(k);
-            const double error = walls.force[k] - target; // > 0: too much stress, move out
-            double out = walls.stiffness[k] > 0.0 ? servo.gain * error / walls.stiffness[k]
-                                                  : -servo.max_displacement;
-            out = std::clamp(out, -servo.max_displacement, servo.max_displacement);
-            walls.velocity[k] = -WallSet::inward_sign(k) * out / dt;
-        }
+        servo_wall(k);
         walls.position[k] += walls.velocity[k] * dt;
     }
+}
+
+void Simulation::servo_walls() {
+    for (int k = 0; k < WallSet::count; ++k) servo_wall(k);
+}
+
+void Simulation::servo_wall(int k) {
+    if (walls.control[k] != WallControl::Stress) return;
+    // Move by the displacement that would cancel the force error if the packing responded with
+    // its current contact stiffness (YADE's TriaxialStressController servo), damped by `gain`
+    // and capped per step.
+    const double target = walls.target_stress[k] * walls.area(k);
+    const double error = walls.force[k] - target; // > 0: too much stress, move out
+    double out = walls.stiffness[k] > 0.0 ? servo.gain * error / walls.stiffness[k]
+                                          : -servo.max_displacement;
+    out = std::clamp(out, -servo.max_displacement, servo.max_displacement);
+    walls.velocity[k] = -WallSet::inward_sign(k) * out / dt;
 }
 
 } // namespace pendular::drivers

@@ -21,8 +21,9 @@ namespace pendular::io {
 /// (2: the recorder's count of rows deferred out of transients; 3: the pair load's half
 /// overlap, one cache line per pair, and the bridges' force at contact; 4: the energy ledger;
 /// 5: the walls' material and the Poisson ratio in the contact parameters; 6: the loading
-/// stages' direction, cycles and mean stress, the recorder's downward strain mark and K0).
-inline constexpr std::uint32_t checkpoint_format_version = 10;
+/// stages' direction, cycles and mean stress, the recorder's downward strain mark and K0;
+/// 11: the periodic cell, its pairs' images and the neighbour list's cell at the last build).
+inline constexpr std::uint32_t checkpoint_format_version = 11;
 
 /// Writes `payload` to `path` atomically. Throws OutputError naming the file on I/O failure
 /// (disk full, file size limit), after removing the incomplete temporary file: `path` and

@@ -30,6 +30,15 @@ DemConfig to_dem_config(const Parameters& p) {
     if (c.cloud.grading.d_max < c.cloud.grading.d_min)
         throw InputError("sample.d_max", fmt::format("{:g} m must be >= sample.d_min = {:g} m",
                                                      c.cloud.grading.d_max, c.cloud.grading.d_min));
+    c.periodic = p.string("boundary.kind") == "periodic";
+    const char* const shear_keys[3] = {"boundary.shear_rate_xy", "boundary.shear_rate_xz",
+                                       "boundary.shear_rate_yz"};
+    for (int k = 0; k < 3; ++k) {
+        c.shear_rate[std::size_t(k)] = p.real(shear_keys[k]);
+        if (!c.periodic && c.shear_rate[std::size_t(k)] != 0.0)
+            throw InputError(shear_keys[k], "shears the periodic cell: it needs boundary.kind = "
+                                            "\"periodic\" (walls are driven by the stages)");
+    }
     c.contact_law = p.string("contact.law");
     c.contact.young_modulus = p.real("contact.young_modulus");
     c.contact.wall_young_modulus = p.real("contact.wall_young_modulus");
@@ -96,6 +105,10 @@ DemConfig to_dem_config(const Parameters& p) {
                          fmt::format("sphere-wall menisci are suction-controlled: they need "
                                      "capillary.mode = \"suction\", not \"{}\"",
                                      c.capillary_mode));
+    if (c.wall_bridges && c.periodic)
+        throw InputError("capillary.wall_bridges",
+                         "a periodic cell has no walls for menisci: it needs boundary.kind = "
+                         "\"walls\"");
     if (c.wall_bridges && c.capillary_model != "exact")
         throw InputError("capillary.wall_bridges",
                          fmt::format("sphere-wall menisci are solved exactly (the sphere-plane "
@@ -141,6 +154,10 @@ OutputConfig to_output_config(const Parameters& p) {
     // A capillary key, read by the run's recorder only: it reports, it changes no physics.
     o.funicular_saturation = p.real("capillary.funicular_saturation");
     o.capillary_split = p.boolean("output.capillary_split");
+    if (o.energy && p.string("boundary.kind") == "periodic")
+        throw InputError("output.energy",
+                         "the energy balance does not count the work of a periodic cell's "
+                         "deformation yet: it needs boundary.kind = \"walls\"");
     if (o.energy && p.boolean("capillary.wall_bridges"))
         throw InputError("capillary.wall_bridges",
                          "with output.energy = true: the energy balance does not count the "

@@ -139,6 +139,13 @@ void write_walls(const std::filesystem::path& path, const Simulation& sim) {
             q[a] = w.position[k];
             q[b] = w.position[2 * b + int(uv[0])];
             q[c] = w.position[2 * c + int(uv[1])];
+            if (w.periodic()) { // the cell's faces, tilted: o + H s
+                Vec3 s;
+                s[a] = WallSet::side_of(k);
+                s[b] = uv[0];
+                s[c] = uv[1];
+                q = Vec3(w.position[0], w.position[2], w.position[4]) + w.cell_matrix() * s;
+            }
             conn.push_back(std::int64_t(x.size()));
             x.push_back(q);
         }

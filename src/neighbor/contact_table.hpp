@@ -5,6 +5,7 @@
 /// sums per sphere and the stress/fabric analyses read directly.
 #include "core/math.hpp"
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -42,6 +43,13 @@ struct ContactTable {
     // --- outputs of the current step
     std::vector<double> f_cap;  ///< capillary attraction (N, >= 0); force on j is -f_cap*normal
     std::vector<PairLoad> load; ///< resultant of all passes on the pair's spheres
+    // --- periodic cell: the pairs that reach across the boundary (sorted), and their images
+    /// Pairs whose j is an image of a sphere: x_j + H n - x_i is the branch vector, n the
+    /// pair's image (set at each rebuild; empty without a periodic cell).
+    std::vector<std::uint32_t> cross_pair;
+    std::vector<std::array<std::int32_t, 3>> cross_image;
+    /// H n and dH/dt n of each crossing pair for the current step (set before the passes).
+    std::vector<Vec3> cross_shift, cross_shift_rate;
     // --- per-sphere CSR index for the deterministic gather (rebuilt with the list)
     std::vector<std::uint32_t> csr_offset; ///< size n_spheres+1
     /// Pairs of each sphere, ascending: entry = 2 c + 1 if the sphere is the pair's j, 2 c if i.
@@ -80,6 +88,10 @@ struct ContactTable {
 
     /// Number of pairs.
     std::size_t size() const { return i.size(); }
+    /// Sets cross_shift and cross_shift_rate from the cell's matrix and its rate.
+    void update_shifts(const Mat3& h, const Mat3& h_rate);
+    /// Index in cross_pair of the first crossing pair at or after pair c.
+    std::size_t first_crossing(std::size_t c) const;
     /// Resizes every per-pair array (new entries zeroed).
     void resize(std::size_t n);
     /// Rebuilds the CSR index for `n_spheres` spheres (and first_pair / last_pair).

@@ -1,5 +1,10 @@
 #include "neighbor/neighbor_list.hpp"
 
+#include "neighbor/periodic_pairs.hpp"
+
+#include <fmt/format.h>
+#include <stdexcept>
+
 #include <algorithm>
 #include <cmath>
 #include <omp.h>
@@ -16,6 +21,8 @@ void NeighborList::save(ArchiveWriter& a) const {
     a.put_vector(x_build_);
     a.put_vector(r_build_);
     a.put(wall_build_);
+    a.put(h_build_);
+    a.put(cut_build_);
 }
 
 void NeighborList::load(ArchiveReader& a) {
@@ -28,10 +35,18 @@ void NeighborList::load(ArchiveReader& a) {
     a.get_vector(x_build_);
     a.get_vector(r_build_);
     a.get(wall_build_);
+    a.get(h_build_);
+    a.get(cut_build_);
 }
 
 bool NeighborList::must_rebuild(const ParticleStore& p, const WallSet& walls) const {
     if (!valid_ || x_build_.size() != p.size()) return true;
+    if (walls.periodic()) {
+        affine_ = walls.cell_matrix() * h_build_.inverse();
+        for (int a = 0; a < 3; ++a) origin_[a] = walls.position[2 * a];
+        half_allowance_ = 0.5 * (skin_ - (affine_ - Mat3::Identity()).norm() * cut_build_);
+        return !(half_allowance_ > 0.0);
+    }
     const double half = 0.5 * skin_;
     for (int k = 0; k < WallSet::count; ++k)
         if (std::abs(walls.position[k] - wall_build_[k]) > half) return true;
@@ -42,6 +57,17 @@ std::size_t NeighborList::count_beyond(const ParticleStore& p, std::size_t first
                                        std::size_t last) const {
     // Counts the spheres beyond the limit (an integer sum, which vectorises; a max does not
     // without -ffinite-math-only); raw pointers for the same reason.
+    if (h_build_(0, 0) != 0.0) { // periodic
+        const Vec3 o_build(wall_build_[0], wall_build_[2], wall_build_[4]);
+        std::size_t beyond = 0;
+        for (std::size_t i = first; i < last; ++i) {
+            const Vec3 affine = origin_ + affine_ * (x_build_[i] - o_build);
+            const double moved =
+                (p.x[i] - affine).norm() + std::max(0.0, p.radius[i] - r_build_[i]);
+            beyond += moved > half_allowance_ ? 1 : 0;
+        }
+        return beyond;
+    }
     const double half = 0.5 * skin_;
     const double* __restrict x = p.x.data()->data();
     const double* __restrict x0 = x_build_.data()->data();
@@ -74,10 +100,25 @@ void NeighborList::rebuild(const ParticleStore& p, const WallSet& walls, Contact
                            WallContacts& wc) {
     const double r_max = p.size() ? *std::max_element(p.radius.begin(), p.radius.end()) : 0.0;
     const double extra = range_ + skin_;
-    grid_.build(p.x, 2.0 * r_max + extra);
-    grid_.pairs_within(p.x, p.radius, extra, scratch_i_, scratch_j_);
-    if (free_range() < range_) drop_free_pairs(p, table);
+    if (walls.periodic()) {
+        periodic_candidates(p, walls, extra);
+    } else {
+        grid_.build(p.x, 2.0 * r_max + extra);
+        grid_.pairs_within(p.x, p.radius, extra, scratch_i_, scratch_j_);
+        h_build_.setZero();
+    }
+    if (free_range() < range_) drop_free_pairs(p, walls, table);
     table.merge_pairs(scratch_i_, scratch_j_, p.size());
+    table.cross_pair.clear();
+    table.cross_image.clear();
+    if (walls.periodic()) {
+        for (std::size_t c = 0; c < scratch_image_.size(); ++c)
+            if (scratch_image_[c] != std::array<std::int32_t, 3>{0, 0, 0}) {
+                table.cross_pair.push_back(static_cast<std::uint32_t>(c));
+                table.cross_image.push_back(scratch_image_[c]);
+            }
+        table.update_shifts(walls.cell_matrix(), walls.cell.flow_rate);
+    }
 
     // Sphere-wall candidates: within the wall range (menisci) plus the skin of the wall plane.
     // The candidates that stay keep their rolling moment and meniscus (both lists sorted by
@@ -91,7 +132,7 @@ void NeighborList::rebuild(const ParticleStore& p, const WallSet& walls, Contact
     if (old_bridge_.size() != old_sphere_.size()) old_bridge_.assign(old_sphere_.size(), 0);
     wc.sphere.clear();
     wc.wall.clear();
-    for (std::size_t i = 0; i < p.size(); ++i) {
+    for (std::size_t i = 0; i < (walls.periodic() ? 0 : p.size()); ++i) {
         for (int k = 0; k < WallSet::count; ++k) {
             const int a = WallSet::axis_of(k);
             const double g =
@@ -124,9 +165,35 @@ void NeighborList::rebuild(const ParticleStore& p, const WallSet& walls, Contact
     ++rebuilds_;
 }
 
-void NeighborList::drop_free_pairs(const ParticleStore& p, const ContactTable& table) {
+void NeighborList::periodic_candidates(const ParticleStore& p, const WallSet& walls, double extra) {
+    const double r_max = p.size() ? *std::max_element(p.radius.begin(), p.radius.end()) : 0.0;
+    const double cut = 2.0 * r_max + extra;
+    const Vec3 widths = walls.cell_widths();
+    for (int a = 0; a < 3; ++a)
+        if (!(widths[a] > 2.0 * cut))
+            throw std::runtime_error(fmt::format(
+                "periodic cell: its width across {} ({:.4g} m) must stay larger than twice the "
+                "largest centre-to-centre interaction range (2 x {:.4g} m: the largest sphere's "
+                "diameter, the rupture distance of the bridges and the Verlet skin): use more "
+                "spheres, a smaller numerics.verlet_skin or less shear",
+                "xyz"[a], widths[a], cut));
+    const Mat3 h = walls.cell_matrix();
+    const Vec3 origin(walls.position[0], walls.position[2], walls.position[4]);
+    periodic_pairs_within(p.x, p.radius, extra, h, origin, scratch_i_, scratch_j_, scratch_cross_,
+                          cross_image_);
+    scratch_image_.assign(scratch_i_.size(), {0, 0, 0});
+    for (std::size_t k = 0; k < scratch_cross_.size(); ++k)
+        scratch_image_[scratch_cross_[k]] = cross_image_[k];
+    h_build_ = h;
+    cut_build_ = cut;
+}
+
+void NeighborList::drop_free_pairs(const ParticleStore& p, const WallSet& walls,
+                                   const ContactTable& table) {
     // Both lists sorted by (i, j): a two-pointer walk finds each candidate's old bridge flag.
     const double free_limit = free_range() + skin_;
+    const bool periodic = walls.periodic();
+    const Mat3 h = periodic ? walls.cell_matrix() : Mat3::Zero();
     const std::size_t n_old = table.size();
     std::size_t kept = 0, o = 0;
     for (std::size_t c = 0; c < scratch_i_.size(); ++c) {
@@ -134,15 +201,22 @@ void NeighborList::drop_free_pairs(const ParticleStore& p, const ContactTable& t
         const std::uint64_t key = (std::uint64_t(i) << 32) | j;
         while (o < n_old && ((std::uint64_t(table.i[o]) << 32) | table.j[o]) < key) ++o;
         const bool bridged = o < n_old && table.i[o] == i && table.j[o] == j && table.bridge[o];
-        const double gap = (p.x[j] - p.x[i]).norm() - p.radius[i] - p.radius[j];
+        Vec3 d = p.x[j] - p.x[i];
+        if (periodic) {
+            const auto& n = scratch_image_[c];
+            d += h * Vec3(n[0], n[1], n[2]);
+        }
+        const double gap = d.norm() - p.radius[i] - p.radius[j];
         if (bridged || gap < free_limit) {
             scratch_i_[kept] = i;
             scratch_j_[kept] = j;
+            if (periodic) scratch_image_[kept] = scratch_image_[c];
             ++kept;
         }
     }
     scratch_i_.resize(kept);
     scratch_j_.resize(kept);
+    if (periodic) scratch_image_.resize(kept);
 }
 
 bool NeighborList::update(const ParticleStore& p, const WallSet& walls, ContactTable& table,

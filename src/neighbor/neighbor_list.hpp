@@ -74,11 +74,25 @@ private:
     std::vector<Vec3> x_build_;
     std::vector<double> r_build_;
     std::array<double, 6> wall_build_{};
+    // Periodic cell: the cell at the last build and the largest listed centre distance. Between
+    // builds a sphere's displacement is measured from where the cell's affine deformation took
+    // it (a crossing pair's image moves with the cell); the spheres' allowance is what the
+    // deformation leaves of the skin over a listed pair.
+    Mat3 h_build_ = Mat3::Zero();
+    double cut_build_ = 0.0;
+    mutable Mat3 affine_ = Mat3::Identity(); ///< H H_build^-1 (must_rebuild sets it)
+    mutable Vec3 origin_ = Vec3::Zero();     ///< the cell's origin now
+    mutable double half_allowance_ = 0.0;    ///< largest non-affine displacement (m)
     CellGrid grid_;
     std::vector<std::uint32_t> scratch_i_, scratch_j_;
-    /// Drops from scratch_i_/j_ the pairs beyond free_range() + skin that no bridge joins in
-    /// `table` (the list before the rebuild).
-    void drop_free_pairs(const ParticleStore& p, const ContactTable& table);
+    std::vector<std::uint32_t> scratch_cross_;
+    std::vector<std::array<std::int32_t, 3>> scratch_image_, cross_image_;
+    /// The periodic cell's candidate pairs into scratch_i_/j_ and their images (every pair's,
+    /// in scratch_image_); throws if the cell is too thin for the range.
+    void periodic_candidates(const ParticleStore& p, const WallSet& walls, double extra);
+    /// Drops from scratch_i_/j_ (and scratch_image_ in a periodic cell) the pairs beyond
+    /// free_range() + skin that no bridge joins in `table` (the list before the rebuild).
+    void drop_free_pairs(const ParticleStore& p, const WallSet& walls, const ContactTable& table);
     // The previous sphere-wall candidates, while the new list takes over their history.
     std::vector<std::uint32_t> old_sphere_;
     std::vector<std::uint8_t> old_wall_;

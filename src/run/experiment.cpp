@@ -24,6 +24,10 @@ Simulation build_simulation(const DemConfig& config) {
     } else {
         read_packing(config.packing_file, config.cloud.density, sim.particles, sim.walls);
     }
+    if (config.periodic) {
+        sim.walls.cell.on = true;
+        sim.walls.cell.shear_rate = config.shear_rate;
+    }
     ContactParams contact = config.contact;
     contact.friction_angle = config.compaction_friction;
     sim.contact = make_contact_pass(config.contact_law, contact);

@@ -89,11 +89,12 @@ std::string engine_view(const DemConfig& c) {
     }
     std::string s = fmt::format(
         "spheres {} density {}; x {} y {} z {}; radius {}; mass {}; inv_mass {}; inv_inertia {}; "
-        "mass_scale {}; walls {} {} {} {} {} {}\n",
+        "mass_scale {}; walls {} {} {} {} {} {}; periodic {} shear rates {} {} {}\n",
         p.size(), p.density, sum_of(x), sum_of(y), sum_of(z), sum_of(p.radius), sum_of(p.mass),
         sum_of(p.inv_mass), sum_of(p.inv_inertia), sum_of(sim.mass_scale), sim.walls.position[0],
         sim.walls.position[1], sim.walls.position[2], sim.walls.position[3], sim.walls.position[4],
-        sim.walls.position[5]);
+        sim.walls.position[5], sim.walls.cell.on, sim.walls.cell.shear_rate[0],
+        sim.walls.cell.shear_rate[1], sim.walls.cell.shear_rate[2]);
     const ContactParams& cp = sim.contact->params();
     double wall_k = 0.0;
     const double wall_f = sim.contact->wall_normal(p.radius[0], 1e-3 * p.radius[0], wall_k);
@@ -183,6 +184,22 @@ TEST(EveryKey, RunKeysChangeTheEngineConfiguration) {
             reference = to_dem_config(viscous);
             reference_view = engine_view(reference);
             p.set("contact.damping_model", std::string("viscous"));
+        }
+        if (f.key.rfind("boundary.shear_rate_", 0) == 0) {
+            // Shears the periodic cell; refused with walls.
+            Parameters elsewhere(fields);
+            elsewhere.set(f.key, other_value(f));
+            try {
+                (void)to_dem_config(elsewhere);
+                ADD_FAILURE() << f.key << " accepted with walls";
+            } catch (const InputError& e) {
+                EXPECT_EQ(e.field(), f.key);
+            }
+            Parameters periodic(fields);
+            periodic.set("boundary.kind", std::string("periodic"));
+            reference = to_dem_config(periodic);
+            reference_view = engine_view(reference);
+            p.set("boundary.kind", std::string("periodic"));
         }
         if (f.key == "capillary.wall_bridges") {
             // Sphere-wall menisci have a narrower pendular range than sphere-sphere bridges:
