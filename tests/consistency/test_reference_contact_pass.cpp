@@ -34,10 +34,21 @@ template <class Law> double normal_force(const Law& law, double r1, double r2, d
 /// 1.5 times the current overlap).
 template <class Law>
 Simulation random_cluster(std::uint64_t seed, int count, const ContactParams& params,
-                          const std::string& law_name) {
+                          const std::string& law_name, bool periodic = false) {
     Simulation sim = test::empty_simulation(params, 1.0, law_name);
     Rng rng(seed);
     const double side = 2e-4 * std::cbrt(count / 200.0);
+    if (periodic) { // the cube as a cell, tilted and deforming: images move
+        for (int a = 0; a < 3; ++a) {
+            sim.walls.position[2 * a] = 0.0;
+            sim.walls.position[2 * a + 1] = side;
+            sim.walls.velocity[2 * a + 1] = 0.01 * (a + 1);
+        }
+        sim.walls.cell.on = true;
+        sim.walls.cell.tilt = {0.1 * side, -0.05 * side, 0.08 * side};
+        sim.walls.cell.shear_rate = {3.0, -2.0, 1.0};
+        sim.walls.cell.flow_rate = sim.walls.cell_rate();
+    }
     for (int k = 0; k < count; ++k)
         sim.particles.add(Vec3(rng.uniform(0, side), rng.uniform(0, side), rng.uniform(0, side)),
                           rng.uniform(1.5e-5, 3e-5));
@@ -100,8 +111,10 @@ void expect_fast_equals_reference(int threads, bool summed, const std::string& l
     params.rolling_friction = extras.rolling ? 0.1 : 0.0;
     const ReferenceExtras reference_extras{extras.dashpots ? Law::dashpot_ratio(0.3) : 0.0,
                                            params.rolling_friction};
-    for (std::uint64_t seed : {3, 4, 5}) {
-        Simulation sim = random_cluster<Law>(seed, 1500, params, law_name);
+    for (std::uint64_t seed : {3, 4, 5, 6}) {
+        // Seed 6: the cluster fills a periodic cell, whose pairs reach across the boundary.
+        Simulation sim = random_cluster<Law>(seed, 1500, params, law_name, seed == 6);
+        ASSERT_EQ(sim.pairs.cross_pair.empty(), seed != 6);
         ContactTable reference_table = sim.pairs;
         std::vector<Vec3> force, torque;
         reference_contact_forces(Law(params), sim.particles, reference_table, sim.dt, force, torque,

@@ -144,6 +144,16 @@ TEST(Checkpoint, ResumeInProcessIsBitwiseExact) {
     expect_bitwise_resume(fresh_dir("ckpt-resume"), small_wet_run(1000000000));
 }
 
+// A periodic cell: the cell's shape and mean flow, the pairs' images and the neighbour
+// list's cell at its last build come back, and the run goes on bit for bit (with a
+// prescribed shear, so that the tilt and the images' velocities matter).
+TEST(Checkpoint, ResumeInAPeriodicCellIsBitwiseExact) {
+    io::Parameters p = small_wet_run(1000000000);
+    p.apply_set("boundary.kind=\"periodic\"");
+    p.apply_set("boundary.shear_rate_xy=0.5");
+    expect_bitwise_resume(fresh_dir("ckpt-periodic"), p);
+}
+
 // The exact (Laplace-Young) model reads its forces from a bridge table: the resumed run loads
 // the table the first run built and wrote to the cache (a folder of this test's own), and
 // must continue bit for bit.
