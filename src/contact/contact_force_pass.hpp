@@ -5,6 +5,7 @@
 
 #include <cstddef>
 #include <functional>
+#include <vector>
 
 namespace pendular::contact {
 
@@ -29,6 +30,9 @@ public:
 /// What a step runs in compute_summed()'s parallel region besides the pairs, so that the
 /// step forks its threads once (a fork and join cost as much as the displacement check here).
 struct SummedStepHooks {
+    /// First of all, each thread on the spheres of its range [first, last) (the periodic
+    /// cell's change of mean flow given to their velocities).
+    std::function<void(std::size_t first, std::size_t last)> prepare;
     /// Before any pair is touched, each thread counts the spheres of its range [first, last)
     /// that require a rebuild of the lists; if any thread counts one, the pass stops there
     /// (nothing written but the pass's own sums, zeroed) and compute_summed() returns false.
@@ -41,6 +45,14 @@ struct SummedStepHooks {
     /// A later pass's pair forces, added in the pass (a wet step); null: none (dry).
     SummedPairForces* pair_forces = nullptr;
 };
+
+/// The sum of a block's lane terms x[0..n), four partial sums (lanes k, k + 4, ...) added
+/// as (s0 + s1) + (s2 + s3): a fixed order, four times shorter than one chain.
+inline double cell_lane_sum(const double* x, std::size_t n) {
+    double s[4] = {0.0, 0.0, 0.0, 0.0};
+    for (std::size_t q = 0; q < n; ++q) s[q % 4] += x[q];
+    return (s[0] + s[1]) + (s[2] + s[3]);
+}
 
 /// A contact-force pass: also computes each pair's geometry (normal, gap) for later passes.
 class ContactForcePass : public ForcePass {
@@ -67,6 +79,13 @@ public:
     /// Energy dissipated by Coulomb slides (and rolling-spring slides) in the last pass (J; 0
     /// unless tracked), summed in pair order (the same at any thread count).
     virtual double slip_dissipation() const = 0;
+    /// Periodic cell: whether compute_summed() adds up, per block of 64 pairs, six terms of
+    /// its lanes (the touching pairs and those a summed pass pulls): sum f_a l_a, the Love-Weber
+    /// diagonal times the volume, and sum kn (n_a l_a)^2, the stiffness against an affine
+    /// stretch, l = (r_i + r_j - overlap) n, f the force on j (Simulation::periodic_loads).
+    virtual void track_cell_loads(bool on) = 0;
+    /// The last pass's terms, block after block (summed by the caller in block order).
+    virtual const std::vector<double>& block_cell_loads() const = 0;
     /// The law against a wall (a sphere of infinite radius, of the walls' material): the
     /// normal force (N) of a sphere of radius r at overlap > 0, and its stiffness (N/m).
     virtual double wall_normal(double r, double overlap, double& stiffness) const = 0;

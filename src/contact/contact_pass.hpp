@@ -111,6 +111,7 @@ public:
             }
             const std::size_t s_first = n * std::size_t(th) / std::size_t(nt);
             const std::size_t s_last = n * std::size_t(th + 1) / std::size_t(nt);
+            if (hooks.prepare) hooks.prepare(s_first, s_last);
             if (hooks.check) beyond_[std::size_t(th)] = hooks.check(s_first, s_last);
             std::fill(acc_.data() + s_first, acc_.data() + s_last, SphereSum{});
             if (new_owners) {
@@ -201,6 +202,13 @@ public:
         for (const double e : block_slip_) sum += e; // block order: any thread count
         return sum;
     }
+    void track_cell_loads(bool on) override {
+        track_cell_ = on;
+        block_cell_.clear();
+    }
+    const std::vector<double>& block_cell_loads() const override {
+        return block_cell_;
+    }
     double dashpot_dissipation() const override {
         double sum = 0.0;
         for (const double e : block_dashpot_) sum += e;
@@ -253,6 +261,7 @@ public:
 
 private:
     static constexpr std::size_t block = 64;
+    static constexpr std::size_t cell_terms = 6;
     using V = PlainVec3;
     /// owner_ of a sphere with no pair.
     static constexpr std::uint16_t no_pairs = 0xFFFF;
@@ -406,6 +415,7 @@ private:
         else
             kernel<false>(law_, extras, dt, touching, l, slip, dashpot);
         scatter(g, l, begin, count, touching, t, sums == nullptr || dashpots);
+        if (track_cell_) add_cell_loads(l, touching, b);
         if (sums) {
             // Pairs are sorted by i, and j > i: past last_foreign every sphere is mine.
             if (std::int64_t(t.i[begin]) > sums->last_foreign)
@@ -561,8 +571,11 @@ private:
     /// crossing pair `cross` on) get their image's shift H n in the branch vector...
     static void add_image_shifts(const ContactTable& t, std::size_t begin, std::size_t count,
                                  std::size_t cross, Geometry& g) {
-        for (std::size_t k = cross; k < t.cross_pair.size() && t.cross_pair[k] < begin + count; ++k)
-            for (int a = 0; a < 3; ++a) g.d[a][t.cross_pair[k] - begin] += t.cross_shift[k][a];
+        for (std::size_t k = cross; k < t.cross_pair.size() && t.cross_pair[k] < begin + count;
+             ++k) {
+            const Vec3 shift = t.cross_shift(k);
+            for (int a = 0; a < 3; ++a) g.d[a][t.cross_pair[k] - begin] += shift[a];
+        }
     }
 
     /// ... and, for those that are lanes, the image's velocity dH/dt n in the relative velocity.
@@ -573,7 +586,8 @@ private:
             const std::size_t at = t.cross_pair[k] - begin;
             if (!((g.touching >> at) & 1u)) continue;
             const std::size_t q = std::size_t(std::popcount(g.touching & ((1ull << at) - 1)));
-            for (int a = 0; a < 3; ++a) l.v_rel[a][q] += t.cross_shift_rate[k][a];
+            const Vec3 rate = t.cross_shift_rate(k);
+            for (int a = 0; a < 3; ++a) l.v_rel[a][q] += rate[a];
         }
     }
 
@@ -874,6 +888,30 @@ private:
     void reset_slip(const ContactTable& t) {
         if (track_slip_) block_slip_.assign(blocks(t), 0.0);
         if (track_slip_ && dashpots) block_dashpot_.assign(blocks(t), 0.0);
+        if (track_cell_) block_cell_.assign(cell_terms * blocks(t), 0.0);
+    }
+
+    /// Block b's lanes' terms of the periodic cell's loads (block_cell_loads()): f_a l_a and
+    /// kn (n_a l_a)^2, l = (r_i + r_j - overlap) n, the stiffness of touching lanes only; the
+    /// lanes' terms side by side (SIMD, the stiffness by a select: a law may give NaN apart),
+    /// then added up four by four (cell_lane_sum, as the reference does).
+    void add_cell_loads(const Lanes& l, std::size_t touching, std::size_t b) const {
+        double term[cell_terms][block];
+        const Law law = law_;
+#pragma GCC ivdep
+        for (std::size_t q = 0; q < touching; ++q) {
+            const double overlap = l.overlap[q];
+            const double dist = (l.ri[q] + l.rj[q]) - overlap;
+            const double k = law.normal_stiffness(l.ri[q], l.rj[q], overlap);
+            const double kn = overlap > 0.0 ? k : 0.0;
+            for (int a = 0; a < 3; ++a) {
+                const double arm = l.n[a][q] * dist, lever = l.n[a][q] * arm;
+                term[a][q] = l.force[a][q] * arm;
+                term[3 + a][q] = kn * lever * lever;
+            }
+        }
+        for (std::size_t k = 0; k < cell_terms; ++k)
+            block_cell_[cell_terms * b + k] = cell_lane_sum(term[k], touching);
     }
 
     ContactParams params_;
@@ -881,8 +919,10 @@ private:
     bool track_slip_ = false;
     mutable std::vector<double> block_slip_;    ///< per block: energy its slides dissipated (J)
     mutable std::vector<double> block_dashpot_; ///< per block: its dashpots' dissipation (J)
-    double gamma_ = 0.0;                        ///< the dashpots' c / sqrt(m* k)
-    RollingResistance roll_;                    ///< mu_r (0: none)
+    bool track_cell_ = false;
+    mutable std::vector<double> block_cell_; ///< per block: the periodic cell's load terms
+    double gamma_ = 0.0;                     ///< the dashpots' c / sqrt(m* k)
+    RollingResistance roll_;                 ///< mu_r (0: none)
     ThreadBalance balance_; ///< per-thread ranges of blocks (results do not depend on them)
     // compute_summed's scratch, kept between steps (no allocation per step).
     std::vector<SphereSum> acc_;                     ///< per sphere: the summed pass's sums

@@ -71,8 +71,8 @@ void reference_contact_forces(const Law& law, const ParticleStore& p, ContactTab
         Vec3 image_velocity = Vec3::Zero(); // a periodic image's: dH/dt n
         if (const std::size_t k = t.first_crossing(c);
             k < t.cross_pair.size() && t.cross_pair[k] == c) {
-            d += t.cross_shift[k];
-            image_velocity = t.cross_shift_rate[k];
+            d += t.cross_shift(k);
+            image_velocity = t.cross_shift_rate(k);
         }
         const double distance = d.norm();
         const Vec3 n = d / distance;

@@ -41,7 +41,9 @@ void Simulation::compute_pair_forces() {
 
 void Simulation::compute_forces() {
     if (walls.periodic()) {
-        pairs.update_shifts(walls.cell_matrix(), walls.cell.flow_rate);
+        pairs.cell_h = walls.cell_matrix();
+        pairs.cell_h_rate = walls.cell.flow_rate;
+        contact->track_cell_loads(sums_in_contact_pass());
         compute_pair_forces();
         periodic_loads();
         return;
@@ -99,7 +101,9 @@ void Simulation::advance() {
     ++step;
 }
 
-void Simulation::advance_summed(const std::function<void(std::size_t, std::size_t)>& add_walls) {
+void Simulation::advance_summed(const std::function<void(std::size_t, std::size_t)>& add_walls,
+                                const MeanFlow* flow,
+                                const std::function<void(std::size_t, std::size_t)>& prepare) {
     // One parallel region for the displacement check, the pairs with their sums and the
     // integration: on a 2-core VM each fork and join cost 5-8 us of a 0.35 ms step.
     int used = 1;
@@ -112,9 +116,10 @@ void Simulation::advance_summed(const std::function<void(std::size_t, std::size_
     SummedStepHooks hooks;
     hooks.after = [&](int thread, int threads) {
         if (thread == 0) used = threads;
-        leapfrog_team(particles, dt, damping, integrate_balance_, thread, threads, forces);
+        leapfrog_team(particles, dt, damping, integrate_balance_, thread, threads, forces, flow);
     };
     hooks.pair_forces = summed_pair_forces();
+    hooks.prepare = prepare;
     integrate_balance_.prepare(omp_get_max_threads());
     if (neighbors.wall_range() > 0.0) {
         // Wall menisci: their forces (serial) come before the region, on the lists of the
@@ -136,8 +141,10 @@ void Simulation::advance_summed(const std::function<void(std::size_t, std::size_
         };
     wall_contacts.size_outputs();
     if (!contact->compute_summed(particles, pairs, dt, hooks)) {
-        // A sphere moved beyond half the skin: rebuild, then the step without the check.
+        // A sphere moved beyond half the skin: rebuild, then the step without the check (and
+        // without `prepare`, done).
         hooks.check = nullptr;
+        hooks.prepare = nullptr;
         neighbors.rebuild(particles, walls, pairs, wall_contacts);
         wall_contacts.size_outputs();
         contact->compute_summed(particles, pairs, dt, hooks);

@@ -72,20 +72,23 @@ private:
     SummedPairForces* summed_pair_forces() const {
         return extra_passes.size() == 1 ? extra_passes.front()->summed_forces() : nullptr;
     }
-    /// Whether the contact pass sums the sphere forces itself (see sum_in_contact_pass; not
-    /// yet in a periodic cell, whose servo reads the pairs' loads).
+    /// Whether the contact pass sums the sphere forces itself (see sum_in_contact_pass).
     bool sums_in_contact_pass() const {
-        return sum_in_contact_pass && !walls.periodic() &&
-               (extra_passes.empty() || summed_pair_forces() != nullptr);
+        return sum_in_contact_pass && (extra_passes.empty() || summed_pair_forces() != nullptr);
     }
-    /// A step in a periodic cell (drivers/periodic_step.cpp): the pairs with their images, the
-    /// cell's stress as its faces' forces, the servo, the mean flow's change given to the
-    /// spheres, the integration with damping on the fluctuations, the cell's deformation.
+    /// A step in a periodic cell (drivers/periodic_step.cpp): the change of the mean flow given
+    /// to the spheres, the pairs with their images, the integration with damping on the
+    /// fluctuations, the cell's stress as its faces' forces, its deformation, the servo.
     void advance_periodic();
     /// The periodic cell's faces: force sigma_aa V / H_aa and the stiffness of the pairs
     /// against an affine change of H_aa (walls.force, walls.stiffness), summed in blocks of
     /// pairs in pair order (any thread count: the same bits).
     void periodic_loads();
+    /// The change of the cell's mean flow since the velocities last took it (the walls' or
+    /// the shear's rate changed): zero if none. `add_flow_change` gives it to spheres
+    /// [first, last).
+    MeanFlow flow_change() const;
+    void add_flow_change(const MeanFlow& change, std::size_t first, std::size_t last);
     /// The stress servo's wall velocities (walls under stress control), without moving them:
     /// the periodic cell's faces, all from the same cell.
     void servo_walls();
@@ -95,11 +98,13 @@ private:
     void compute_pair_forces();
     /// advance()'s forces and integration for a step summed in the contact pass, in one
     /// parallel region; `add_walls(first, last)` adds the wall forces of spheres [first, last).
-    void advance_summed(const std::function<void(std::size_t, std::size_t)>& add_walls);
+    void advance_summed(const std::function<void(std::size_t, std::size_t)>& add_walls,
+                        const MeanFlow* flow = nullptr,
+                        const std::function<void(std::size_t, std::size_t)>& prepare = {});
     void move_walls();
     ThreadBalance gather_balance_, integrate_balance_; ///< threads' sphere ranges
     std::vector<Vec3> v_before_, w_before_; ///< velocities before the step (energy balance)
-    std::vector<double> block_loads_;       ///< periodic_loads' per-block partial sums
+    std::vector<double> block_loads_;       ///< periodic_loads' per-block terms (reference path)
 };
 
 } // namespace pendular::drivers

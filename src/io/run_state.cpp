@@ -25,7 +25,7 @@ template <class F> void for_pair_arrays(ContactTable& t, F&& f) {
     f(t.i), f(t.j), f(t.normal), f(t.gap), f(t.shear), f(t.rolling), f(t.bridge),
         f(t.bridge_volume);
     f(t.rupture_gap), f(t.f_cap_contact), f(t.bridge_slot), f(t.f_cap), f(t.load), f(t.csr_offset);
-    f(t.csr_contact), f(t.cross_pair), f(t.cross_image), f(t.cross_shift), f(t.cross_shift_rate);
+    f(t.csr_contact), f(t.cross_pair), f(t.cross_image);
 }
 
 /// Refuses a state whose arrays disagree with each other (sizes, sphere and pair indices, the
@@ -61,8 +61,6 @@ void check_consistent(const Simulation& sim, const std::string& what) {
     for (std::uint32_t entry : t.csr_contact)
         if (ContactTable::csr_pair(entry) >= m) throw bad("pair index of each sphere");
     if (t.cross_image.size() != t.cross_pair.size() ||
-        t.cross_shift.size() != t.cross_pair.size() ||
-        t.cross_shift_rate.size() != t.cross_pair.size() ||
         !std::is_sorted(t.cross_pair.begin(), t.cross_pair.end()) ||
         (!t.cross_pair.empty() && t.cross_pair.back() >= m) ||
         (!t.cross_pair.empty() && !sim.walls.periodic()))

@@ -46,16 +46,6 @@ void ContactTable::resize(std::size_t n) {
     load.resize(n);
 }
 
-void ContactTable::update_shifts(const Mat3& h, const Mat3& h_rate) {
-    cross_shift.resize(cross_pair.size());
-    cross_shift_rate.resize(cross_pair.size());
-    for (std::size_t k = 0; k < cross_pair.size(); ++k) {
-        const Vec3 n(cross_image[k][0], cross_image[k][1], cross_image[k][2]);
-        cross_shift[k] = h * n;
-        cross_shift_rate[k] = h_rate * n;
-    }
-}
-
 std::size_t ContactTable::first_crossing(std::size_t c) const {
     return std::size_t(std::lower_bound(cross_pair.begin(), cross_pair.end(), c) -
                        cross_pair.begin());

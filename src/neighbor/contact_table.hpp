@@ -48,8 +48,15 @@ struct ContactTable {
     /// pair's image (set at each rebuild; empty without a periodic cell).
     std::vector<std::uint32_t> cross_pair;
     std::vector<std::array<std::int32_t, 3>> cross_image;
-    /// H n and dH/dt n of each crossing pair for the current step (set before the passes).
-    std::vector<Vec3> cross_shift, cross_shift_rate;
+    /// The cell's matrix H and its rate dH/dt for the current step (set before the passes):
+    /// a crossing pair's image is shifted by H n and moves at dH/dt n.
+    Mat3 cell_h = Mat3::Zero(), cell_h_rate = Mat3::Zero();
+    /// H n and dH/dt n of crossing pair k (index in cross_pair).
+    Vec3 cross_shift(std::size_t k) const { return cell_h * image(k); }
+    Vec3 cross_shift_rate(std::size_t k) const { return cell_h_rate * image(k); }
+    Vec3 image(std::size_t k) const {
+        return Vec3(cross_image[k][0], cross_image[k][1], cross_image[k][2]);
+    }
     // --- per-sphere CSR index for the deterministic gather (rebuilt with the list)
     std::vector<std::uint32_t> csr_offset; ///< size n_spheres+1
     /// Pairs of each sphere, ascending: entry = 2 c + 1 if the sphere is the pair's j, 2 c if i.
@@ -88,8 +95,6 @@ struct ContactTable {
 
     /// Number of pairs.
     std::size_t size() const { return i.size(); }
-    /// Sets cross_shift and cross_shift_rate from the cell's matrix and its rate.
-    void update_shifts(const Mat3& h, const Mat3& h_rate);
     /// Index in cross_pair of the first crossing pair at or after pair c.
     std::size_t first_crossing(std::size_t c) const;
     /// Resizes every per-pair array (new entries zeroed).

@@ -117,7 +117,6 @@ void NeighborList::rebuild(const ParticleStore& p, const WallSet& walls, Contact
                 table.cross_pair.push_back(static_cast<std::uint32_t>(c));
                 table.cross_image.push_back(scratch_image_[c]);
             }
-        table.update_shifts(walls.cell_matrix(), walls.cell.flow_rate);
     }
 
     // Sphere-wall candidates: within the wall range (menisci) plus the skin of the wall plane.

@@ -143,12 +143,14 @@ checkpoint.every = 1000000000
 )";
 
 /// A periodic sample prepared (growth, friction, wetting, isotropic at 15 kPa) by a runner.
+/// `summed` false: the step of separate passes, stored loads and the gather (the reference).
 std::unique_ptr<DemRunner> prepared(const std::string& name, int threads,
-                                    const std::string& extra = "") {
+                                    const std::string& extra = "", bool summed = true) {
     io::Parameters p(io::dem_fields());
     p.load_string(std::string(scenario) + extra);
     auto runner = std::make_unique<DemRunner>(p, test::fresh_dir("periodic", name),
                                               test::with_threads(threads));
+    runner->simulation().sum_in_contact_pass = summed;
     runner->advance(4); // growth, friction, wetting, isotropic
     return runner;
 }
@@ -232,6 +234,38 @@ TEST(PeriodicCell, OneAndTwoThreadsBitwiseIdentical) {
     EXPECT_EQ(io::state_hash(one->simulation()), io::state_hash(two->simulation()));
     EXPECT_EQ(one->simulation().walls.force, two->simulation().walls.force);
     EXPECT_EQ(one->simulation().step, two->simulation().step);
+}
+
+// The step summed in the contact pass (the cell's load terms added up in its blocks, the
+// change of mean flow in its region) against the separate passes with stored loads, the
+// gather and the loads summed from the table: the same bits, dry and wet.
+TEST(PeriodicCell, SummedStepEqualsSeparatePasses) {
+    for (const char* mode : {"suction", "dry"}) {
+        std::string text = std::string(scenario);
+        text.replace(text.find("mode = \"suction\""), 16, std::string("mode = \"") + mode + "\"");
+        io::Parameters p(io::dem_fields());
+        p.load_string(text);
+        std::unique_ptr<DemRunner> runs[2];
+        for (int k = 0; k < 2; ++k) {
+            runs[k] = std::make_unique<DemRunner>(
+                p, test::fresh_dir("periodic", std::string("summed-") + mode + char('0' + k)),
+                test::with_threads(k == 0 ? 2 : 1));
+            runs[k]->simulation().sum_in_contact_pass = k == 0;
+            runs[k]->advance(SIZE_MAX, 20000);
+        }
+        const Simulation &a = runs[0]->simulation(), &b = runs[1]->simulation();
+        EXPECT_EQ(a.step, b.step) << mode;
+        EXPECT_EQ(io::state_hash(a), io::state_hash(b)) << mode;
+        EXPECT_EQ(a.walls.force, b.walls.force) << mode;
+        EXPECT_EQ(a.walls.stiffness, b.walls.stiffness) << mode;
+        EXPECT_GT(a.pairs.cross_pair.size(), 50u) << mode;
+        long bridges = 0;
+        for (auto bridge : a.pairs.bridge) bridges += bridge;
+        if (std::string(mode) == "suction") {
+            EXPECT_GT(bridges, 100);
+        }
+        EXPECT_EQ(runs[0]->stage_name(), "triaxial") << mode;
+    }
 }
 
 } // namespace
