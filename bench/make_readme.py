@@ -69,6 +69,20 @@ def dem_rows(res):
     return rows
 
 
+def periodic_step_rows(res):
+    path = os.path.join(res, "periodic_step.json")
+    if not os.path.exists(path):
+        return []
+    d = load(path)
+    c = d["contacts"]
+    return [("periodic cell / walls, cost per particle-step of a 15 kPa hold, 10 000 spheres",
+             str(d["threads"]),
+             f"{d['ratio']:.2f} ({d['ratio_per_contact']:.2f} per contact: {c['periodic']} / "
+             f"{c['walls']} contacts; median {d['periodic_particle_steps_per_second'] / 1e6:.1f} / "
+             f"{d['walls_particle_steps_per_second'] / 1e6:.1f} M particle-steps/s, "
+             f"{d['rounds']} rounds)", f"`bash bench/periodic_step.sh {d['threads']}`")]
+
+
 def wet_dry_run_rows(res):
     path = os.path.join(res, "wet_dry_run.json")
     if not os.path.exists(path):
@@ -197,7 +211,7 @@ def main():
             if len(cells) == len(HEADER):
                 old[(cells[0], cells[2])] = cells
     new = {}
-    for what, threads, value, cmd in (dem_rows(res) + wet_dry_run_rows(res) +
+    for what, threads, value, cmd in (dem_rows(res) + wet_dry_run_rows(res) + periodic_step_rows(res) +
                                       contact_law_rows(res) + yade_rows(res) +
                                       capillary_rows(res) + model_rows(res)):
         new[(what, threads)] = [what, value, threads, cmd, f"`{meta['commit']}`", meta["date"],

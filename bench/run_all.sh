@@ -44,6 +44,9 @@ QUICK=$quick bash bench/run_dem_bench.sh
 echo "== wet / dry cost of whole runs (bench/wet_dry_run.sh)"
 ROUNDS=${ROUNDS:-3} bash bench/wet_dry_run.sh 2
 
+echo "== periodic cell / walls (bench/periodic_step.sh)"
+ROUNDS=${ROUNDS:-3} bash bench/periodic_step.sh 2
+
 echo "== contact laws (bench/contact_law_cost.sh)"
 ROUNDS=${ROUNDS:-3} bash bench/contact_law_cost.sh 2
 

@@ -194,3 +194,42 @@ def test_the_yade_style_example_runs_on_a_small_sample(tmp_path):
     assert summary["n_menisci_initial"] > 0
     assert max(float(row["q"]) for row in rows) > 0.0
     assert (out / "history.png").stat().st_size > 10000
+
+
+def test_every_stage_kind_runs_in_a_periodic_cell(tmp_path):
+    """The same lattice in a periodic cell through every stage kind: each stage ends, the
+    servo'd components hold their targets (the cell's Love-Weber stress, within the stress
+    tolerance of the stages that end on it), the strain-controlled ones follow their rule, and
+    the scene's run is the CLI's run of its resolved scenario."""
+    x, radii, box = lattice()
+    scene = pendular.Scene(str(tmp_path / "cell"), x, radii, box=box, threads=1,
+                           capillary__mode="dry", boundary__kind="periodic")
+    stages = [("growth", {"stress": 1e4}), ("friction", {"stress": 1e4}),
+              ("isotropic", {"stress": 2e4}), ("triaxial", {"lateral_stress": 2e4, "strain": 0.004}),
+              ("unload", {"stress": 2e4, "lateral_stress": 2e4}), ("hold", {"steps": 2000}),
+              ("oedometric", {"strain": 0.002}), ("unload", {"stress": 2e4, "lateral_stress": 2e4}),
+              ("constant_p", {"strain": 0.004}), ("true_triaxial", {"b": 0.5, "strain": 0.004}),
+              ("cyclic", {"amplitude": 0.002, "cycles": 1, "rate": 0.5})]
+    for kind, keys in stages:
+        scene.add_stage(kind, **keys)
+    rows = []
+    scene.every(100, lambda s: rows.append((s.stage_index, s.record(), s.stress()["wall"])) or None)
+    summary = scene.run()
+    assert summary["complete"] and summary["stages"] == [k for k, _ in stages]
+    by_stage = {}
+    for index, row, wall in rows:
+        by_stage.setdefault(index, []).append((row, wall))
+    # Triaxial: the lateral faces at 20 kPa (the servo's target) while the axial stress grows.
+    lateral = [w[0] for _, w in by_stage[3][len(by_stage[3]) // 2:]]
+    assert max(abs(s - 2e4) for s in lateral) < 0.05 * 2e4
+    assert max(w[1] for _, w in by_stage[3]) > 1.2 * 2e4
+    # Constant p: the mean stress stays at the stage's start value within a few %.
+    ps = [r["p"] for r, _ in by_stage[8]]
+    assert max(ps) - min(ps) < 0.1 * ps[0]
+    final = scene.stress()
+    assert final["wall"] == pytest.approx(np.diag(final["contact"]), rel=1e-2)
+    r = cli("run", tmp_path / "cell" / "scenario.resolved.toml", "--quiet", "--no-figures",
+            "--threads", 2, "-o", tmp_path / "cli")
+    assert r.returncode == 0, r.stderr
+    with open(tmp_path / "cli" / "summary.json") as f:
+        assert json.load(f)["state_hash"] == summary["state_hash"]
