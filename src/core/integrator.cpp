@@ -50,6 +50,21 @@ void integrate_blocks(std::size_t first_block, std::size_t last_block, std::size
         }
     }
 }
+/// leapfrog_step's parallel region.
+void leapfrog_region(ParticleStore& p, double dt, double damping, ThreadBalance& balance,
+                     const std::function<void(std::size_t, std::size_t)>& before,
+                     const MeanFlow* flow) {
+    if (p.size() == 0) return;
+    balance.prepare(omp_get_max_threads());
+    int used = 1;
+#pragma omp parallel
+    {
+        const int t = omp_get_thread_num(), nt = omp_get_num_threads();
+        if (t == 0) used = nt;
+        leapfrog_team(p, dt, damping, balance, t, nt, before, flow);
+    }
+    balance.update(used);
+}
 } // namespace
 
 void leapfrog_step(ParticleStore& p, double dt, double damping, ThreadBalance& balance) {
@@ -58,30 +73,12 @@ void leapfrog_step(ParticleStore& p, double dt, double damping, ThreadBalance& b
 
 void leapfrog_step(ParticleStore& p, double dt, double damping, ThreadBalance& balance,
                    const MeanFlow& flow) {
-    if (p.size() == 0) return;
-    balance.prepare(omp_get_max_threads());
-    int used = 1;
-#pragma omp parallel
-    {
-        const int t = omp_get_thread_num(), nt = omp_get_num_threads();
-        if (t == 0) used = nt;
-        leapfrog_team(p, dt, damping, balance, t, nt, {}, &flow);
-    }
-    balance.update(used);
+    leapfrog_region(p, dt, damping, balance, {}, &flow);
 }
 
 void leapfrog_step(ParticleStore& p, double dt, double damping, ThreadBalance& balance,
                    const std::function<void(std::size_t, std::size_t)>& before) {
-    if (p.size() == 0) return;
-    balance.prepare(omp_get_max_threads());
-    int used = 1;
-#pragma omp parallel
-    {
-        const int t = omp_get_thread_num(), nt = omp_get_num_threads();
-        if (t == 0) used = nt;
-        leapfrog_team(p, dt, damping, balance, t, nt, before);
-    }
-    balance.update(used);
+    leapfrog_region(p, dt, damping, balance, before, nullptr);
 }
 
 void leapfrog_team(ParticleStore& p, double dt, double damping, ThreadBalance& balance, int thread,
