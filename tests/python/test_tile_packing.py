@@ -2,6 +2,7 @@
 doubled along x and the copy shifted by exactly one box length; `pendular run` loads it and
 recompacts it (servo walls hold the stress until equilibrium, at low friction) into a packing
 it writes."""
+import csv
 import json
 import subprocess
 import sys
@@ -55,3 +56,53 @@ def test_tiler_rejects_bad_counts(tmp_path):
     r = subprocess.run(["/usr/bin/python3", str(TILER), "in", str(tmp_path / "o"), "0", "1", "1"],
                        capture_output=True, text=True)
     assert r.returncode != 0 and "tile counts" in r.stderr
+
+
+HOLD = """[capillary]
+mode = "dry"
+[[stage]]
+kind = "friction"
+stress = 1.5e4
+[[stage]]
+kind = "hold"
+steps = 200
+"""
+
+
+def test_periodic_tiling_is_the_same_sample_on_a_larger_cell(tmp_path):
+    # A sample prepared in a periodic cell, tiled 2 x 1 x 1 with --periodic, meets itself at the
+    # seams as the cell meets its images: held at the same stress, the tiling keeps twice the
+    # contacts of the tile, at the same stress, porosity and unbalanced force. The tiles'
+    # copies differ from the tile only by the rounding of x + L (about 1e-16 relative), which
+    # 200 steps of a resting sample leave far below the 1e-6 asserted; a seam that lost or
+    # gained contacts would change the count and the stress at once.
+    packing = tmp_path / "cell150.txt"
+    r = cli("run", *PREPARE, "--set", 'boundary.kind="periodic"',
+            "--set", 'output.packing_file="%s"' % packing, "-o", tmp_path / "prep")
+    assert r.returncode == 0, r.stderr
+    box, spheres = read(packing)
+    assert any(not box[a] <= s[a] < box[a + 3] for s in spheres for a in range(3)), \
+        "the cell's positions are never wrapped: some centres lie beyond it"
+    tiled = tmp_path / "cell300.txt"
+    subprocess.run(["/usr/bin/python3", str(TILER), "--periodic", str(packing), str(tiled),
+                    "2", "1", "1"], check=True, capture_output=True)
+    tbox, tspheres = read(tiled)
+    assert len(tspheres) == 300
+    assert all(tbox[a] <= s[a] < tbox[a + 3] for s in tspheres for a in range(3))
+    hold = tmp_path / "hold.toml"
+    hold.write_text(HOLD)
+    rows = {}
+    for name, path in (("tile", packing), ("tiling", tiled)):
+        out = tmp_path / name
+        r = cli("run", str(hold), "--quiet", "--no-figures", "--threads", "1",
+                "--set", 'boundary.kind="periodic"',
+                "--set", 'sample.packing_file="%s"' % path, "-o", out)
+        assert r.returncode == 0, r.stderr
+        rows[name] = list(csv.DictReader(open(out / "series.csv")))[-1]
+    tile, tiling = rows["tile"], rows["tiling"]
+    assert int(tile["n_contacts"]) > 100
+    assert int(tiling["n_contacts"]) == 2 * int(tile["n_contacts"])
+    for key in ("p", "q", "porosity", "unbalanced"):
+        a, b = float(tile[key]), float(tiling[key])
+        scale = float(tile["p"]) if key == "q" else abs(a)
+        assert abs(a - b) <= 1e-6 * scale, (key, a, b)
