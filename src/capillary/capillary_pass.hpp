@@ -381,6 +381,15 @@ public:
 
     /// The creations and ruptures of the pass, in pair order (apply_event's bookkeeping).
     void end_summed(const ParticleStore& p, ContactTable& t) override {
+        // Room for the new law states at once: the wetting step creates a bridge at every
+        // contact, and a vector grown one state at a time would hold up to twice them, and
+        // three times while it moves them.
+        std::size_t creations = 0;
+        for (const auto& list : deferred_)
+            for (const Deferred& d : list) creations += d.creates ? 1 : 0;
+        const std::size_t needed = states_.size() + creations - std::min(creations, free_.size());
+        if (needed > states_.capacity())
+            states_.reserve(std::max(needed, states_.capacity() + states_.capacity() / 2));
         for (const auto& list : deferred_)
             for (const Deferred& d : list) {
                 const std::size_t c = d.pair;
@@ -403,6 +412,10 @@ public:
                 t.bridge_volume[c] = d.volume;
                 ++created_;
             }
+        // A list that held the wetting step's creations (a law state each) gives its memory
+        // back; the few events of an ordinary step keep their lists' room.
+        for (auto& list : deferred_)
+            if (list.capacity() > release_events) std::vector<Deferred>().swap(list);
     }
 
     std::array<Mat3, 3> stress_split(const ParticleStore& p, const ContactTable& t) const override {
@@ -474,6 +487,8 @@ private:
     static constexpr std::size_t block = 256;
     /// block_forces() sweeps the contact pass's blocks by this many pairs at most.
     static constexpr std::size_t sweep = 64;
+    /// end_summed() frees an event list whose room exceeds this many events.
+    static constexpr std::size_t release_events = 4096;
     /// A creation (with its law state and volume at the step's gap) or a rupture that
     /// block_forces() found, applied by end_summed().
     struct Deferred {
@@ -485,15 +500,29 @@ private:
 
     /// After a neighbour rebuild: lay the law states out in pair order, so that the per-step
     /// loop reads them sequentially (random slots cost a cache miss per bridge).
+    /// The states are permuted in place (a sorted copy would hold them twice: 272 bytes a
+    /// bridge, the largest per-pair record of a wet run).
     void compact(ContactTable& t) {
-        std::vector<typename Mode::Pair> sorted;
-        sorted.reserve(states_in_use());
+        // to[s]: the new slot of the state in slot s (pair order); free slots follow.
+        const std::uint32_t none = 0xFFFFFFFFu;
+        std::vector<std::uint32_t> to(states_.size(), none);
+        std::uint32_t in_use = 0;
         for (std::size_t c = 0; c < t.size(); ++c) {
             if (!t.bridge[c]) continue;
-            sorted.push_back(states_[t.bridge_slot[c]]);
-            t.bridge_slot[c] = static_cast<std::uint32_t>(sorted.size() - 1);
+            to[t.bridge_slot[c]] = in_use;
+            t.bridge_slot[c] = in_use++;
         }
-        states_ = std::move(sorted);
+        std::uint32_t next_free = in_use;
+        for (auto& s : to)
+            if (s == none) s = next_free++;
+        // Follow each cycle of the permutation, moving one state at a time.
+        for (std::uint32_t s = 0; s < to.size(); ++s)
+            while (to[s] != s) {
+                const std::uint32_t d = to[s];
+                std::swap(states_[s], states_[d]);
+                std::swap(to[s], to[d]);
+            }
+        states_.resize(in_use);
         free_.clear();
         generation_ = t.generation;
     }
