@@ -65,6 +65,7 @@ public:
     void compute(const ParticleStore& p, ContactTable& t, double dt) override {
         reset_slip(t);
         t.rolling_moments = rolling;
+        if constexpr (rolling) t.track_rolling();
         balanced_for(balance_, blocks(t), [&](std::size_t first, std::size_t last) {
             for (std::size_t b = first; b < last; ++b) run_block(p, t, dt, b, nullptr);
         });
@@ -89,6 +90,7 @@ public:
         const int max_threads = omp_get_max_threads();
         reset_slip(t);
         t.rolling_moments = rolling;
+        if constexpr (rolling) t.track_rolling();
         balance_.prepare(max_threads);
         owner_.resize(n);
         acc_.resize(n);

@@ -64,6 +64,7 @@ void reference_contact_forces(const Law& law, const ParticleStore& p, ContactTab
                               const ReferenceExtras& extras = {}) {
     force.assign(p.size(), Vec3::Zero());
     torque.assign(p.size(), Vec3::Zero());
+    if (extras.rolling_friction > 0.0) t.track_rolling();
     for (std::size_t c = 0; c < t.size(); ++c) {
         const std::size_t i = t.i[c], j = t.j[c];
         const double ri = p.radius[i], rj = p.radius[j];
@@ -82,7 +83,7 @@ void reference_contact_forces(const Law& law, const ParticleStore& p, ContactTab
         t.gap[c] = distance - ri - rj;
         if (!(t.gap[c] < 0.0)) {
             t.shear[c].setZero();
-            t.rolling[c].setZero();
+            if (!t.rolling.empty()) t.rolling[c].setZero();
             continue;
         }
         const double overlap = -t.gap[c];

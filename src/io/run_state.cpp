@@ -44,10 +44,10 @@ void check_consistent(const Simulation& sim, const std::string& what) {
         throw bad("mass scaling of another sphere count");
     const ContactTable& t = sim.pairs;
     const std::size_t m = t.size();
-    for (std::size_t size :
-         {t.j.size(), t.normal.size(), t.gap.size(), t.shear.size(), t.rolling.size(),
-          t.bridge.size(), t.bridge_volume.size(), t.rupture_gap.size(), t.f_cap_contact.size(),
-          t.bridge_slot.size(), t.f_cap.size(), t.load.size()})
+    for (std::size_t size : {t.j.size(), t.normal.size(), t.gap.size(), t.shear.size(),
+                             t.rolling.empty() ? m : t.rolling.size(), t.bridge.size(),
+                             t.bridge_volume.size(), t.rupture_gap.size(), t.f_cap_contact.size(),
+                             t.bridge_slot.size(), t.f_cap.size(), t.load.size()})
         if (size != m) throw bad("pair arrays of different sizes");
     for (std::size_t c = 0; c < m; ++c)
         if (!(t.i[c] < t.j[c] && t.j[c] < n)) throw bad(fmt::format("pair {}'s spheres", c));

@@ -36,7 +36,7 @@ void ContactTable::resize(std::size_t n) {
     normal.resize(n, Vec3::Zero());
     gap.resize(n, 0.0);
     shear.resize(n, Vec3::Zero());
-    rolling.resize(n, Vec3::Zero());
+    if (!rolling.empty()) rolling.resize(n, Vec3::Zero());
     bridge.resize(n, 0);
     bridge_volume.resize(n, 0.0);
     rupture_gap.resize(n, 0.0);
@@ -103,7 +103,7 @@ void ContactTable::merge_pairs(const std::vector<std::uint32_t>& new_i,
     }
     remap(normal, scratch_vec3_, merge_from_, Vec3::Zero().eval());
     remap(shear, scratch_vec3_, merge_from_, Vec3::Zero().eval());
-    remap(rolling, scratch_vec3_, merge_from_, Vec3::Zero().eval());
+    if (!rolling.empty()) remap(rolling, scratch_vec3_, merge_from_, Vec3::Zero().eval());
     remap(gap, scratch_real_, merge_from_, 0.0);
     remap(bridge_volume, scratch_real_, merge_from_, 0.0);
     remap(rupture_gap, scratch_real_, merge_from_, 0.0);

@@ -33,12 +33,15 @@ struct ContactTable {
     std::vector<Vec3> normal; ///< unit normal from i to j
     std::vector<double> gap;  ///< surface gap (m); negative = overlap
     // --- history (merged across rebuilds)
-    std::vector<Vec3> shear;           ///< elastic shear force on j (N), in the contact plane
-    std::vector<Vec3> rolling;         ///< rolling-resistance moment on j (N m; on i the opposite)
-    std::vector<std::uint8_t> bridge;  ///< 1 while a liquid bridge joins the pair
-    std::vector<double> bridge_volume; ///< liquid volume of the bridge (m^3)
-    std::vector<double> rupture_gap;   ///< gap at which the bridge breaks (m)
-    std::vector<double> f_cap_contact; ///< the bridge's force at contact and overlap (N)
+    std::vector<Vec3> shear; ///< elastic shear force on j (N), in the contact plane
+    /// Rolling-resistance moment on j (N m; on i the opposite): one per pair once a contact
+    /// law with rolling resistance has run (track_rolling), empty otherwise (24 bytes a pair
+    /// that no other law reads).
+    std::vector<Vec3> rolling;
+    std::vector<std::uint8_t> bridge;       ///< 1 while a liquid bridge joins the pair
+    std::vector<double> bridge_volume;      ///< liquid volume of the bridge (m^3)
+    std::vector<double> rupture_gap;        ///< gap at which the bridge breaks (m)
+    std::vector<double> f_cap_contact;      ///< the bridge's force at contact and overlap (N)
     std::vector<std::uint32_t> bridge_slot; ///< index of the bridge's law state in its pass
     // --- outputs of the current step
     std::vector<double> f_cap;  ///< capillary attraction (N, >= 0); force on j is -f_cap*normal
@@ -97,7 +100,12 @@ struct ContactTable {
     std::size_t size() const { return i.size(); }
     /// Index in cross_pair of the first crossing pair at or after pair c.
     std::size_t first_crossing(std::size_t c) const;
-    /// Resizes every per-pair array (new entries zeroed).
+    /// Gives every pair a rolling moment (zero for the pairs that had none): a contact law
+    /// with rolling resistance calls it before it reads them.
+    void track_rolling() {
+        if (rolling.size() != size()) rolling.resize(size(), Vec3::Zero());
+    }
+    /// Resizes every per-pair array (new entries zeroed; `rolling` only when tracked).
     void resize(std::size_t n);
     /// Rebuilds the CSR index for `n_spheres` spheres (and first_pair / last_pair).
     void build_csr(std::size_t n_spheres);

@@ -80,7 +80,8 @@ Simulation random_cluster(std::uint64_t seed, int count, const ContactParams& pa
         const double m_limit = params.rolling_friction * rs * normal_force(law, r1, r2, -t.gap[c]);
         Vec3 m(rng.normal(), rng.normal(), rng.normal());
         m -= m.dot(n) * n;
-        t.rolling[c] = rng.uniform(0.0, 2.0) * m_limit * m.normalized();
+        const Vec3 moment = rng.uniform(0.0, 2.0) * m_limit * m.normalized();
+        if (!t.rolling.empty()) t.rolling[c] = moment; // tracked by a law with rolling only
         t.gap[c] = rng.uniform(0.0, 1.0) < 0.1 ? 0.0 : t.gap[c] * rng.uniform(0.0, 1.5);
     }
     return sim;

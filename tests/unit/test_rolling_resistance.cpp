@@ -83,7 +83,7 @@ TEST(RollingResistance, TwistAboutTheNormalIsFree) {
 TEST(RollingResistance, OffCarriesNoMoment) {
     Simulation sim = rolling_pair("hertz-mindlin", 0.0, Vec3(0, 0, 1), 50.0);
     for (int s = 0; s < 20; ++s) sim.advance();
-    EXPECT_EQ(sim.pairs.rolling[0].norm(), 0.0);
+    EXPECT_TRUE(sim.pairs.rolling.empty()) << "no rolling moments held without the law";
     EXPECT_EQ(sim.particles.torque[1].norm(), 0.0);
 }
 
