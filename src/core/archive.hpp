@@ -8,6 +8,7 @@
 #include <array>
 #include <cstdint>
 #include <cstring>
+#include <functional>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -25,13 +26,29 @@ inline std::uint64_t fnv1a64(const void* data, std::size_t n,
     return h;
 }
 
-/// Appends values to a byte buffer.
+/// Appends values to a byte buffer, or streams them to a sink: given one, the writer hands
+/// it the bytes in pieces of about `chunk` bytes (a large array directly), so that a payload
+/// the size of the whole simulation is never held twice in memory.
 class ArchiveWriter {
 public:
+    using Sink = std::function<void(const char*, std::size_t)>;
+    ArchiveWriter() = default;
+    explicit ArchiveWriter(Sink sink, std::size_t chunk = std::size_t(1) << 20)
+        : sink_(std::move(sink)), chunk_(chunk) {}
     /// Raw bytes.
     void bytes(const void* data, std::size_t n) {
         const auto* p = static_cast<const char*>(data);
+        if (sink_) {
+            stream(p, n);
+            return;
+        }
         buf_.insert(buf_.end(), p, p + n);
+    }
+    /// Hands the buffered bytes to the sink (nothing without one).
+    void flush() {
+        if (!sink_ || buf_.empty()) return;
+        sink_(buf_.data(), buf_.size());
+        buf_.clear();
     }
     /// One trivially copyable value (double, integers, Eigen fixed-size vectors, PODs).
     template <class T> void put(const T& v) {
@@ -48,10 +65,23 @@ public:
         put<std::uint64_t>(s.size());
         bytes(s.data(), s.size());
     }
+    /// The bytes written (without a sink; with one, those not yet flushed).
     const std::vector<char>& buffer() const { return buf_; }
 
 private:
+    // Out of line: GCC 12 inlined into bytes() reports a false buffer overflow in the insert.
+    [[gnu::noinline]] void stream(const char* p, std::size_t n) {
+        if (n >= chunk_) {
+            flush();
+            sink_(p, n);
+            return;
+        }
+        buf_.insert(buf_.end(), p, p + n);
+        if (buf_.size() >= chunk_) flush();
+    }
     std::vector<char> buf_;
+    Sink sink_;
+    std::size_t chunk_ = 0;
 };
 
 /// Reads values back in the order they were written.

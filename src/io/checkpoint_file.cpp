@@ -4,6 +4,7 @@
 #include "core/error.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cerrno>
 #include <cstring>
 #include <fcntl.h>
@@ -35,18 +36,35 @@ void write_all(int fd, const char* p, std::size_t n, const std::string& path) {
 } // namespace
 
 void write_checkpoint_file(const std::filesystem::path& path, const std::vector<char>& payload) {
-    ArchiveWriter head;
-    head.bytes(magic, sizeof magic);
-    head.put(checkpoint_format_version);
-    head.put(byte_order_mark);
-    head.put<std::uint64_t>(payload.size());
-    head.put(fnv1a64(payload.data(), payload.size()));
+    write_checkpoint_file(path, [&](ArchiveWriter& a) { a.bytes(payload.data(), payload.size()); });
+}
+
+void write_checkpoint_file(const std::filesystem::path& path,
+                           const std::function<void(ArchiveWriter&)>& fill) {
     const std::filesystem::path tmp = path.string() + ".tmp";
     int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     if (fd < 0) throw OutputError(tmp.string(), std::strerror(errno));
     try {
-        write_all(fd, head.buffer().data(), head.buffer().size(), tmp.string());
-        write_all(fd, payload.data(), payload.size(), tmp.string());
+        // The header's place first; the payload streams after it, counted and hashed.
+        const std::array<char, header_size> blank{};
+        write_all(fd, blank.data(), blank.size(), tmp.string());
+        static_assert(header_size == sizeof magic + 4 + 4 + 8 + 8);
+        std::uint64_t size = 0, sum = fnv1a64(nullptr, 0);
+        ArchiveWriter payload([&](const char* p, std::size_t n) {
+            write_all(fd, p, n, tmp.string());
+            size += n;
+            sum = fnv1a64(p, n, sum);
+        });
+        fill(payload);
+        payload.flush();
+        std::array<char, header_size> head{};
+        std::memcpy(head.data(), magic, sizeof magic);
+        std::memcpy(head.data() + 8, &checkpoint_format_version, 4);
+        std::memcpy(head.data() + 12, &byte_order_mark, 4);
+        std::memcpy(head.data() + 16, &size, 8);
+        std::memcpy(head.data() + 24, &sum, 8);
+        if (::lseek(fd, 0, SEEK_SET) != 0) throw OutputError(tmp.string(), std::strerror(errno));
+        write_all(fd, head.data(), head.size(), tmp.string());
         if (::fsync(fd) != 0) throw OutputError(tmp.string(), std::strerror(errno));
         const int closed = ::close(fd);
         fd = -1;
@@ -100,7 +118,8 @@ std::vector<char> read_checkpoint_file(const std::filesystem::path& path) {
                                      size, data.size() - header_size));
     if (fnv1a64(data.data() + header_size, size) != sum)
         throw InputError("--resume", name + " is damaged: checksum mismatch");
-    return std::vector<char>(data.begin() + header_size, data.end());
+    data.erase(data.begin(), data.begin() + header_size); // (no second copy of the payload)
+    return data;
 }
 
 std::filesystem::path checkpoint_path(const std::filesystem::path& outdir, long step) {

@@ -10,8 +10,11 @@
 ///   u64      payload size (bytes)
 ///   u64      FNV-1a 64 of the payload
 ///   payload
+#include "core/archive.hpp"
+
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -22,12 +25,18 @@ namespace pendular::io {
 /// overlap, one cache line per pair, and the bridges' force at contact; 4: the energy ledger;
 /// 5: the walls' material and the Poisson ratio in the contact parameters; 6: the loading
 /// stages' direction, cycles and mean stress, the recorder's downward strain mark and K0;
-/// 11: the periodic cell, its pairs' images and the neighbour list's cell at the last build).
-inline constexpr std::uint32_t checkpoint_format_version = 11;
+/// 11: the periodic cell, its pairs' images and the neighbour list's cell at the last build;
+/// 12: the pairs' rolling moments only when a law with rolling resistance tracks them).
+inline constexpr std::uint32_t checkpoint_format_version = 12;
 
-/// Writes `payload` to `path` atomically. Throws OutputError naming the file on I/O failure
-/// (disk full, file size limit), after removing the incomplete temporary file: `path` and
-/// every other checkpoint are then as they were.
+/// Writes to `path` atomically the payload that `fill` puts into the writer it is given,
+/// streamed to the file as it is written (its size and checksum go into the header at the
+/// end): a checkpoint never holds a second copy of the simulation in memory. Throws
+/// OutputError naming the file on I/O failure (disk full, file size limit), after removing
+/// the incomplete temporary file: `path` and every other checkpoint are then as they were.
+void write_checkpoint_file(const std::filesystem::path& path,
+                           const std::function<void(core::ArchiveWriter&)>& fill);
+/// The same for a payload already in memory.
 void write_checkpoint_file(const std::filesystem::path& path, const std::vector<char>& payload);
 
 /// Reads and verifies a checkpoint; returns the payload. Throws InputError ("--resume") with

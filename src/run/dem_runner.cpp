@@ -222,18 +222,18 @@ RunEnd DemRunner::run() {
 
 std::filesystem::path DemRunner::checkpoint() {
     const auto t0 = std::chrono::steady_clock::now();
-    ArchiveWriter a;
-    a.put_string(std::string("pendular ") + PENDULAR_VERSION_STRING);
-    a.put_string(params_.to_toml());
-    a.put<std::int32_t>(threads_);
     sim_.refresh_loads(); // a checkpoint holds the loads of its step
-    save_run_state(a, sim_, protocol_, cursor_);
-    recorder_->save(a);
-    a.put<std::uint8_t>(vtk_.has_value());
-    if (vtk_) vtk_->save(a);
-    a.put<std::uint8_t>(packing_written_);
     const auto path = checkpoint_path(outdir_, sim_.step);
-    write_checkpoint_file(path, a.buffer());
+    write_checkpoint_file(path, [&](ArchiveWriter& a) {
+        a.put_string(std::string("pendular ") + PENDULAR_VERSION_STRING);
+        a.put_string(params_.to_toml());
+        a.put<std::int32_t>(threads_);
+        save_run_state(a, sim_, protocol_, cursor_);
+        recorder_->save(a);
+        a.put<std::uint8_t>(vtk_.has_value());
+        if (vtk_) vtk_->save(a);
+        a.put<std::uint8_t>(packing_written_);
+    });
     prune_checkpoints(outdir_, output_.checkpoint_keep);
     last_checkpoint_ = path;
     last_checkpoint_wall_ = cursor_.stats.wall_seconds;
@@ -242,7 +242,7 @@ std::filesystem::path DemRunner::checkpoint() {
             << timestamp()
             << fmt::format(
                    " checkpoint {} ({:.3g} MB, {:.3g} s)\n", path.string(),
-                   1e-6 * double(a.buffer().size()),
+                   1e-6 * double(std::filesystem::file_size(path)),
                    std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count())
             << std::flush;
     return path;

@@ -28,13 +28,13 @@ std::string read_all(const std::filesystem::path& p) {
 
 /// The checkpoint file around `payload`, as write_checkpoint_file lays it out.
 std::string envelope(const std::string& payload) {
-    core::ArchiveWriter head;
-    head.bytes("PNDLCKPT", 8);
-    head.put(io::checkpoint_format_version);
-    head.put<std::uint32_t>(0x01020304);
-    head.put<std::uint64_t>(payload.size());
-    head.put(core::fnv1a64(payload.data(), payload.size()));
-    return std::string(head.buffer().begin(), head.buffer().end()) + payload;
+    std::string head = "PNDLCKPT";
+    auto put = [&](const auto& v) { head.append(reinterpret_cast<const char*>(&v), sizeof v); };
+    put(io::checkpoint_format_version);
+    put(std::uint32_t{0x01020304});
+    put(std::uint64_t{payload.size()});
+    put(core::fnv1a64(payload.data(), payload.size()));
+    return head + payload;
 }
 
 /// The scenario text of a payload: [u64 n][version][u64 m][scenario][state...]. Returns false

@@ -60,6 +60,40 @@ io::Parameters small_wet_run(long checkpoint_every) {
 
 } // namespace
 
+TEST(Checkpoint, StreamedPayloadIsTheBufferedOneAndReadsBack) {
+    // The same values through a sink in pieces of 7 bytes (values split across pieces, and
+    // arrays longer than a piece handed over whole) give the bytes of the buffered writer;
+    // a checkpoint streamed to its file reads back as the payload, size and checksum checked.
+    auto fill = [](ArchiveWriter& a) {
+        a.put(3.25);
+        a.put_vector(std::vector<int>{1, 2, 3});
+        a.put_string("hello");
+        std::vector<double> big(1000);
+        for (std::size_t k = 0; k < big.size(); ++k) big[k] = 0.5 * double(k);
+        a.put_vector(big);
+        a.put<std::uint8_t>(9);
+    };
+    ArchiveWriter buffered;
+    fill(buffered);
+    std::vector<char> streamed;
+    std::size_t pieces = 0;
+    ArchiveWriter sink(
+        [&](const char* p, std::size_t n) {
+            streamed.insert(streamed.end(), p, p + n);
+            ++pieces;
+        },
+        7);
+    fill(sink);
+    sink.flush();
+    EXPECT_EQ(streamed, buffered.buffer());
+    EXPECT_GT(pieces, 3u);
+    const fs::path d = fresh_dir("ckpt-stream");
+    const fs::path file = io::checkpoint_path(d, 5);
+    io::write_checkpoint_file(file, fill);
+    EXPECT_EQ(io::read_checkpoint_file(file), buffered.buffer());
+    EXPECT_EQ(fs::file_size(file), 32 + buffered.buffer().size()) << "header then payload";
+}
+
 TEST(Checkpoint, FileRoundTripAndRefusals) {
     const fs::path d = fresh_dir("ckpt-file");
     ArchiveWriter a;
