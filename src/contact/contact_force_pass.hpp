@@ -48,10 +48,20 @@ struct SummedStepHooks {
 
 /// The sum of a block's lane terms x[0..n), four partial sums (lanes k, k + 4, ...) added
 /// as (s0 + s1) + (s2 + s3): a fixed order, four times shorter than one chain.
+/// Written out by lane: the loop over q with s[q % 4] compiled as one scalar chain.
 inline double cell_lane_sum(const double* x, std::size_t n) {
-    double s[4] = {0.0, 0.0, 0.0, 0.0};
-    for (std::size_t q = 0; q < n; ++q) s[q % 4] += x[q];
-    return (s[0] + s[1]) + (s[2] + s[3]);
+    double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
+    std::size_t q = 0;
+    for (; q + 4 <= n; q += 4) {
+        s0 += x[q];
+        s1 += x[q + 1];
+        s2 += x[q + 2];
+        s3 += x[q + 3];
+    }
+    if (q < n) s0 += x[q];
+    if (q + 1 < n) s1 += x[q + 1];
+    if (q + 2 < n) s2 += x[q + 2];
+    return (s0 + s1) + (s2 + s3);
 }
 
 /// A contact-force pass: also computes each pair's geometry (normal, gap) for later passes.

@@ -26,9 +26,6 @@ struct PeriodicCell {
     /// to every sphere.
     Mat3 flow_rate = Mat3::Zero();
     Vec3 flow_origin_velocity = Vec3::Zero();
-
-    /// Index of the tilt H(a, b), a < b, in `tilt` and `shear_rate`.
-    static constexpr int tilt_index(int a, int b) { return a == 0 ? b - 1 : 2; }
 };
 
 /// The mean flow u(x) = origin_velocity + gradient (x - origin) of a periodic cell.

@@ -59,8 +59,7 @@ void Simulation::periodic_loads() {
     }
 }
 
-MeanFlow Simulation::flow_change() const {
-    const MeanFlow now = walls.mean_flow();
+MeanFlow Simulation::flow_change(const MeanFlow& now) const {
     MeanFlow change;
     change.origin = now.origin;
     change.gradient = (walls.cell_rate() - walls.cell.flow_rate) * walls.cell_matrix().inverse();
@@ -76,13 +75,13 @@ void Simulation::advance_periodic() {
     // The cell's rate changed (the servo, a stage): the spheres get the change of the mean
     // flow at their place (YADE's homothetic velocity update), so that they follow the cell;
     // the pairs' images move at the new rate.
-    const MeanFlow change = flow_change();
+    const MeanFlow flow = walls.mean_flow();
+    const MeanFlow change = flow_change(flow);
     const bool changed = change.gradient != Mat3::Zero() || change.origin_velocity != Vec3::Zero();
     walls.cell.flow_rate = walls.cell_rate();
-    walls.cell.flow_origin_velocity = walls.mean_flow().origin_velocity;
+    walls.cell.flow_origin_velocity = flow.origin_velocity;
     pairs.cell_h = walls.cell_matrix();
     pairs.cell_h_rate = walls.cell.flow_rate;
-    const MeanFlow flow = walls.mean_flow();
     const bool summed = sums_in_contact_pass();
     contact->track_cell_loads(summed);
     if (summed) {

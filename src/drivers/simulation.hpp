@@ -85,9 +85,9 @@ private:
     /// pairs in pair order (any thread count: the same bits).
     void periodic_loads();
     /// The change of the cell's mean flow since the velocities last took it (the walls' or
-    /// the shear's rate changed): zero if none. `add_flow_change` gives it to spheres
-    /// [first, last).
-    MeanFlow flow_change() const;
+    /// the shear's rate changed), from the cell's mean flow `now`: zero if none.
+    /// `add_flow_change` gives it to spheres [first, last).
+    MeanFlow flow_change(const MeanFlow& now) const;
     void add_flow_change(const MeanFlow& change, std::size_t first, std::size_t last);
     /// The stress servo's wall velocities (walls under stress control), without moving them:
     /// the periodic cell's faces, all from the same cell.
