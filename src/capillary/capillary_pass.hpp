@@ -501,27 +501,35 @@ private:
     /// After a neighbour rebuild: lay the law states out in pair order, so that the per-step
     /// loop reads them sequentially (random slots cost a cache miss per bridge).
     /// The states are permuted in place (a sorted copy would hold them twice: 272 bytes a
-    /// bridge, the largest per-pair record of a wet run).
+    /// bridge, the largest per-pair record of a wet run), one cycle of the permutation at a
+    /// time, each state moved once.
     void compact(ContactTable& t) {
-        // to[s]: the new slot of the state in slot s (pair order); free slots follow.
-        const std::uint32_t none = 0xFFFFFFFFu;
-        std::vector<std::uint32_t> to(states_.size(), none);
+        // from[k]: the slot whose state goes to slot k (pair order, then the free slots).
+        const std::size_t n = states_.size();
+        std::vector<std::uint32_t> from(n);
+        std::vector<std::uint8_t> placed(n, 0);
         std::uint32_t in_use = 0;
         for (std::size_t c = 0; c < t.size(); ++c) {
             if (!t.bridge[c]) continue;
-            to[t.bridge_slot[c]] = in_use;
+            from[in_use] = t.bridge_slot[c];
+            placed[t.bridge_slot[c]] = 1;
             t.bridge_slot[c] = in_use++;
         }
-        std::uint32_t next_free = in_use;
-        for (auto& s : to)
-            if (s == none) s = next_free++;
-        // Follow each cycle of the permutation, moving one state at a time.
-        for (std::uint32_t s = 0; s < to.size(); ++s)
-            while (to[s] != s) {
-                const std::uint32_t d = to[s];
-                std::swap(states_[s], states_[d]);
-                std::swap(to[s], to[d]);
+        std::uint32_t k = in_use;
+        for (std::uint32_t s = 0; s < n; ++s)
+            if (!placed[s]) from[k++] = s;
+        std::fill(placed.begin(), placed.end(), 0);
+        for (std::uint32_t start = 0; start < n; ++start) {
+            if (placed[start] || from[start] == start) continue;
+            typename Mode::Pair first = std::move(states_[start]);
+            std::uint32_t at = start;
+            for (; from[at] != start; at = from[at]) {
+                states_[at] = std::move(states_[from[at]]);
+                placed[at] = 1;
             }
+            states_[at] = std::move(first);
+            placed[at] = 1;
+        }
         states_.resize(in_use);
         free_.clear();
         generation_ = t.generation;
